@@ -53,6 +53,7 @@ add_library(simcore STATIC
     io/ModelStateWriter.cpp
     mesh/MassProperties.cpp
     mesh/TriangleMesh.cpp
+    scene/SceneBuilder.cpp
     sim/Simulation.cpp
 )
 target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,8 @@
 
 #include "config/StringGrammar.h"
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace gaitsym {
@@ -104,7 +106,7 @@ Options kept from GaitSym 2014:
        --version                     program and library versions
 GLOBAL's output settings override -M, -t, -T, -U, -K, -J as in GaitSym 2014; -ST is applied after
 loading. Window, camera, network and warehouse options of GaitSym 2014 are accepted and
-ignored with a warning (see docs/cli.md).
+ignored with a warning (see docs/cli.md); -W, -f and -D set the pictures' camera.
 
 Options new in this version:
   --check                   read and build the model, print every diagnostic, do not run
@@ -116,6 +118,22 @@ Options new in this version:
   --max-elements N          most elements in a file (default 1000000)
   --max-numbers N           most numbers in one attribute (default 10000000)
   --sanity-tolerance T      tolerance of the IOCONTROL left/right check (default 1e-9)
+
+Pictures (drawn offscreen through OSMesa; no display needed):
+  --frames DIR              numbered PNG frames at fixed simulation-time intervals
+  --fps N                   frames per simulated second (default 30)
+  --size WxH                frame size in pixels (default 1280x720); also -W W H
+  --snapshot TIME FILE.png  one picture at that simulation time (repeatable)
+  --movie FILE.mp4          a movie, streamed to ffmpeg (which must be installed)
+  -f,  --fieldOfView DEG    vertical field of view (default 5, as GaitSym 2014)
+  -D,  --cameraDistance M   distance from the target (default: the model fills the frame)
+  --azimuth DEG             0: side view from -Y (default); 90: from the front (+X)
+  --elevation DEG           0: level (default); 90: from above
+  --target X Y Z            the point looked at (default: the model's centre)
+  --track none|x|full       follow the INTERFACE TrackBodyID body: its X (default when it
+                            exists, as GaitSym 2014), or all of it
+  --track-offset M          added to the followed X
+  --wireframe               bodies as wireframes
 
 Debug levels:
 )" + debugLevelTable();
@@ -131,6 +149,7 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
         return result;
     };
 
+    std::string cameraOption; // the last camera or frame-size option given
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         auto is = [&](const char *shortName, const char *longName) {
@@ -240,18 +259,86 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
         } else if (is("-m", "--ModelConfigFile")) {
             return fail(a + ": genome templates (smart substitution) are not available in this "
                             "version yet");
-        } else if (is("-w", "--windowSize") || is("-W", "--framGrabWindowSize") ||
-                   a == "--frameGrabWindowSize") {
+        } else if (is("-w", "--windowSize")) {
             if (i + 2 >= args.size())
                 return fail(a + " needs a width and a height");
             i += 2;
-            result.warnings.push_back(a + " is a window option of GaitSym 2014's viewers; "
-                                          "ignored by the command line");
-        } else if (is("-f", "--fieldOfView") || is("-D", "--cameraDistance")) {
-            if (!take("value"))
-                return fail(a + " needs a value");
-            result.warnings.push_back(a + " is a camera option of GaitSym 2014's viewers; "
-                                          "ignored by the command line");
+            result.warnings.push_back(a + " is the window size of GaitSym 2014's GLUT viewer; "
+                                          "ignored (the frame size is -W or --size)");
+        } else if (is("-W", "--framGrabWindowSize") || a == "--frameGrabWindowSize") {
+            double w = 0, h = 0;
+            if (i + 2 >= args.size() || !(value = args[i + 1], number(w)) ||
+                !(value = args[i + 2], number(h)) || w < 1 || h < 1 || w != std::floor(w) ||
+                h != std::floor(h))
+                return fail(a + " needs a width and a height in pixels, e.g. " + a + " 1280 720");
+            i += 2;
+            o.frames.width = int(w);
+            o.frames.height = int(h);
+            cameraOption = a;
+        } else if (a == "--size") {
+            int w = 0, h = 0;
+            char extra = 0;
+            if (!take("WxH") || std::sscanf(value.c_str(), "%dx%d%c", &w, &h, &extra) != 2 ||
+                w < 1 || h < 1)
+                return fail(a + " needs a frame size in pixels as WIDTHxHEIGHT, e.g. 1280x720");
+            o.frames.width = w;
+            o.frames.height = h;
+            cameraOption = a;
+        } else if (is("-f", "--fieldOfView")) {
+            double v = 0;
+            if (!take("degrees") || !number(v) || !(v > 0 && v < 180))
+                return fail(a + " needs a field of view in degrees (between 0 and 180)");
+            o.frames.fieldOfView = v;
+            cameraOption = a;
+        } else if (is("-D", "--cameraDistance")) {
+            double v = 0;
+            if (!take("m") || !number(v) || !(v > 0))
+                return fail(a + " needs a camera distance greater than zero");
+            o.frames.distance = v;
+            cameraOption = a;
+        } else if (a == "--azimuth" || a == "--elevation") {
+            double v = 0;
+            if (!take("degrees") || !number(v))
+                return fail(a + " needs an angle in degrees");
+            (a == "--azimuth" ? o.frames.azimuth : o.frames.elevation) = v;
+            cameraOption = a;
+        } else if (a == "--target") {
+            double x = 0, y = 0, z = 0;
+            if (i + 3 >= args.size() || !(value = args[i + 1], number(x)) ||
+                !(value = args[i + 2], number(y)) || !(value = args[i + 3], number(z)))
+                return fail(a + " needs three numbers: the point the camera looks at");
+            i += 3;
+            o.frames.target = Eigen::Vector3d(x, y, z);
+            cameraOption = a;
+        } else if (a == "--track") {
+            if (!take("mode") || (value != "none" && value != "x" && value != "full"))
+                return fail(a + " needs none, x (follow the TrackBodyID body's X, as GaitSym "
+                                "2014) or full (follow the body)");
+            o.frames.tracking = value;
+            cameraOption = a;
+        } else if (a == "--track-offset") {
+            if (!take("m") || !number(o.frames.trackingOffset))
+                return fail(a + " needs a distance in metres");
+        } else if (a == "--frames") {
+            if (!take("folder"))
+                return fail(a + " needs a folder for the PNG frames");
+            o.frames.framesFolder = value;
+        } else if (a == "--fps") {
+            if (!take("n") || !number(o.frames.fps) || !(o.frames.fps > 0))
+                return fail(a + " needs a frame rate greater than zero (frames per simulated "
+                                "second)");
+        } else if (a == "--snapshot") {
+            double t = 0;
+            if (i + 2 >= args.size() || !(value = args[i + 1], number(t)) || t < 0)
+                return fail(a + " needs a time (0 or more) and a PNG file name");
+            o.frames.snapshots.emplace_back(t, args[i + 2]);
+            i += 2;
+        } else if (a == "--movie") {
+            if (!take("file"))
+                return fail(a + " needs a movie file name, e.g. run.mp4");
+            o.frames.movieFile = value;
+        } else if (a == "--wireframe") {
+            o.frames.wireframe = true;
         } else if (is("-L", "--hostList") || is("-v", "--Server") ||
                    is("-R", "--redundancyPercent")) {
             if (!take("value"))
@@ -296,6 +383,9 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             return fail("unrecognised option \"" + a + "\"; try 'gaitsym --help'");
         }
     }
+    if (!cameraOption.empty() && !o.frames.wanted())
+        result.warnings.push_back(cameraOption + " places the camera of --frames, --snapshot and "
+                                                 "--movie, and none of them was given");
     return result;
 }
 

@@ -1,6 +1,7 @@
 // CommandLine: GaitSym 2014's command-line options (kept so existing scripts work) and ours.
 #pragma once
 
+#include "FrameOptions.h"
 #include "config/ModelDescription.h"
 #include "sim/Simulation.h"
 
@@ -44,6 +45,7 @@ struct CommandLineOptions {
     std::string kinematicsOutput; // -K
     std::string kinematicsInput;  // -J
     std::string summaryFile;      // --summary
+    FrameOptions frames;          // --frames, --snapshot, --movie and the camera
 };
 
 struct CommandLineResult {

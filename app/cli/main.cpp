@@ -1,5 +1,6 @@
 // gaitsym: runs a GaitSym model from the command line, with GaitSym 2014's options.
 #include "CommandLine.h"
+#include "FrameOutput.h"
 
 #include "config/ModelDescription.h"
 #include "config/StringGrammar.h"
@@ -23,6 +24,8 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+
+#include <unistd.h>
 
 #ifndef GAITSYM_VERSION
 #define GAITSYM_VERSION "0"
@@ -304,6 +307,22 @@ int main(int argc, char **argv)
         }
     }
 
+    std::unique_ptr<FrameOutput> frames;
+    std::string frameError;
+    if (o.frames.wanted()) {
+        frames = FrameOutput::start(*sim, o.frames, o.graphicsRoot, isatty(2) && !o.quiet,
+                                    frameError);
+        if (!frames) {
+            std::cerr << "gaitsym: error: " << frameError << "\n";
+            return 1;
+        }
+        std::cerr << frames->diagnostics().formatAll();
+        if (!frames->update(frameError)) {
+            std::cerr << "gaitsym: error: " << frameError << "\n";
+            return 1;
+        }
+    }
+
     const auto start = std::chrono::steady_clock::now();
     const std::clock_t cpuStart = std::clock();
     auto elapsed = [&] {
@@ -318,6 +337,8 @@ int main(int argc, char **argv)
             printCentreOfMass(*sim);
         if (has(int(DebugLevel::Contact)))
             printContacts(*sim);
+        if (frames && !frames->update(frameError))
+            break;
         if (sim->testForCatastrophe())
             break;
         if (o.runTimeLimit > 0 && (sim->stepCount() & 1023) == 0 && elapsed() > o.runTimeLimit) {
@@ -326,6 +347,14 @@ int main(int argc, char **argv)
         }
     }
     const double simulationSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+    bool framesOk = frameError.empty();
+    if (frames && framesOk)
+        framesOk = frames->finish(frameError);
+    if (!framesOk)
+        std::cerr << "gaitsym: error: " << frameError << "\n";
+    else if (frames && !o.frames.framesFolder.empty())
+        std::cerr << "gaitsym: wrote " << frames->framesWritten() << " frames to "
+                  << o.frames.framesFolder << "\n";
     sim->flushDumps();
     for (const auto &e : sim->dumpErrors())
         std::cerr << "gaitsym: error: writing the dump file " << e << "\n";
@@ -371,5 +400,5 @@ int main(int argc, char **argv)
                  sim->metabolicEnergy(), reason.c_str(), simulationSeconds, ioSeconds);
     if (gInterrupt)
         return 128 + gInterrupt; // 130 for SIGINT, 143 for SIGTERM, as shells expect
-    return scoreOk && sim->dumpErrors().empty() ? 0 : 1;
+    return scoreOk && framesOk && sim->dumpErrors().empty() ? 0 : 1;
 }

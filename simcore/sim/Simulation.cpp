@@ -267,6 +267,14 @@ Muscle *Simulation::findMuscle(const std::string &id) const
     return nullptr;
 }
 
+void Simulation::updateIdleStrapPaths()
+{
+    for (const auto &m : m_muscles)
+        if (std::find(m_activeMuscles.begin(), m_activeMuscles.end(), m.get()) ==
+            m_activeMuscles.end())
+            m->strap().updatePath();
+}
+
 Body *Simulation::findBody(const std::string &id) const
 {
     if (id.empty())

@@ -20,6 +20,7 @@
 #include <deque>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,15 @@ public:
     // The cycle time of the last cyclic driver in the file (for OutputModelStateAtCycle).
     double cycleTime() const { return m_cycleTime; }
     Body *findBody(const std::string &id) const;
+    // The contacts of the last step.
+    std::span<const std::unique_ptr<Contact>> contacts() const
+    {
+        return {m_contactPool.data(), m_contactCount};
+    }
+    // Recomputes the paths of the straps the step loop skips (muscles that no driver targets
+    // and nobody dumps), so that a drawn snapshot shows every muscle where it is now. Their
+    // lengths and velocities are untouched.
+    void updateIdleStrapPaths();
 
     // Writes the current state as a model file (see io/ModelStateWriter). Returns false and a
     // message if it cannot be written.

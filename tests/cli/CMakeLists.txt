@@ -10,7 +10,7 @@ foreach(example hopper walker)
 endforeach()
 add_executable(tst_cli tst_cli.cpp)
 set_target_properties(tst_cli PROPERTIES AUTOMOC ON)
-target_link_libraries(tst_cli PRIVATE Qt6::Core Qt6::Test)
+target_link_libraries(tst_cli PRIVATE Qt6::Core Qt6::Gui Qt6::Test)
 target_compile_definitions(tst_cli PRIVATE
     GAITSYM_BINARY="$<TARGET_FILE:gaitsym>"
     GAITSYM_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed"

@@ -7,6 +7,9 @@
 #include <QJsonObject>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QStandardPaths>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -304,11 +307,15 @@ private slots:
     void ignoredOptionsWarn()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "-f", "5", "-W", "640", "480", "-O"},
-                              dir.path());
+        const Run r = gaitsym({"-c", writeModel(dir), "-w", "640", "480", "-O"}, dir.path());
         QCOMPARE(r.exitCode, 0);
-        QVERIFY(r.err.contains("-f is a camera option"));
-        QVERIFY(r.err.contains("-W is a window option"));
+        QVERIFY(r.err.contains("-w is the window size of GaitSym 2014's GLUT viewer"));
+        QVERIFY(r.err.contains("-O had no effect"));
+        // Camera options place the pictures' camera; with no pictures asked for they say so.
+        const Run camera = gaitsym({"-c", writeModel(dir), "-f", "5", "-W", "640", "480"},
+                                   dir.path());
+        QCOMPARE(camera.exitCode, 0);
+        QVERIFY(camera.err.contains("-W places the camera of --frames, --snapshot and --movie"));
     }
 
     void abortsExitZeroWithTheirReason()
@@ -333,6 +340,107 @@ private slots:
         // X passes 0.2005 during the step to t = 0.201 s.
         QCOMPARE(summaryValue(lastSummaryLine(r.err), "Steps:"), 201.0);
         QVERIFY(QFile::exists(dir.filePath("s.bin")));
+    }
+
+    // --frames on the example: one frame every 1/fps of simulated time from t = 0 to the
+    // time limit (3 s at 5 fps: 16 frames), each a PNG of the asked size with the model in it.
+    void framesOfTheExampleModel()
+    {
+        QTemporaryDir dir;
+        const Run r = gaitsym({"--frames", "out", "--fps", "5", "--size", "320x240"}, dir.path());
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.err.contains("wrote 16 frames to out"), qPrintable(r.err));
+        const QStringList files = QDir(dir.filePath("out")).entryList({"*.png"}, QDir::Files);
+        QCOMPARE(files.size(), 16);
+        QCOMPARE(files.first(), QString("frame000000.png"));
+        QCOMPARE(files.last(), QString("frame000015.png"));
+        for (const QString &file : files) {
+            const QImage image(dir.filePath("out/" + file), "PNG");
+            QVERIFY2(!image.isNull(), qPrintable(file));
+            QCOMPARE(image.size(), QSize(320, 240));
+            // Not blank: the sky's white, the floor, and the green bodies are all there.
+            int green = 0, white = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QRgb p = image.pixel(x, y);
+                    green += qGreen(p) > qRed(p) + 60 && qGreen(p) > qBlue(p) + 60;
+                    white += qRed(p) > 250 && qGreen(p) > 250 && qBlue(p) > 250;
+                }
+            QVERIFY2(green > 200 && white > 1000, qPrintable(file));
+        }
+        // The hopper leaves the ground: its frames are not all the same picture.
+        QVERIFY(QImage(dir.filePath("out/frame000000.png")) !=
+                QImage(dir.filePath("out/frame000007.png")));
+        QVERIFY(QDir(dir.filePath("out")).entryList(QDir::Hidden | QDir::Files).size() == 16);
+    }
+
+    void snapshotAndCameraOptions()
+    {
+        QTemporaryDir dir;
+        const Run r = gaitsym({"-c", writeModel(dir), "--snapshot", "0.25", "mid.png",
+                               "--snapshot", "9", "late.png", "-W", "200", "100", "-f", "20",
+                               "-D", "4", "--azimuth", "30", "--elevation", "10", "--track",
+                               "full"},
+                              dir.path());
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(QImage(dir.filePath("mid.png")).size(), QSize(200, 100));
+        // A time after the end of the run: the end is drawn, with a warning.
+        QVERIFY(r.err.contains("before the snapshot time 9 s; late.png shows the end of the run"));
+        QCOMPARE(QImage(dir.filePath("late.png")).size(), QSize(200, 100));
+    }
+
+    // Picture problems found before the run: a frames folder that cannot be made, an unusable
+    // size; a mesh that cannot be found is a located warning and a box.
+    void pictureProblems()
+    {
+        QTemporaryDir dir;
+        QFile blocker(dir.filePath("file"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        const Run folder = gaitsym({"-c", writeModel(dir), "--frames", "file/frames"}, dir.path());
+        QCOMPARE(folder.exitCode, 1);
+        QVERIFY2(folder.err.contains("error: cannot create the folder file/frames"),
+                 qPrintable(folder.err));
+        QVERIFY(!folder.err.contains("Simulation Time:"));
+        for (const QStringList &bad : {QStringList{"--size", "12"}, QStringList{"--fps", "0"},
+                                       QStringList{"-W", "640"}, QStringList{"--track", "y"}}) {
+            const Run r = gaitsym(QStringList{"-c", writeModel(dir)} + bad, dir.path());
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY(r.err.contains("error: " + bad[0]));
+        }
+        const QString model = writeModel(dir, QString(), QString(), "meshless.xml");
+        QFile f(model);
+        QVERIFY(f.open(QIODevice::ReadWrite));
+        QByteArray text = f.readAll();
+        text.replace("LinearVelocity=\"1 0 0\"", "LinearVelocity=\"1 0 0\" GraphicFile=\"gone.obj\"");
+        f.resize(0);
+        f.write(text);
+        f.close();
+        const Run r = gaitsym({"-c", model, "--snapshot", "0", "start.png"}, dir.path());
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.err.contains("meshless.xml:7:1: warning: BODY \"Bob\" attribute GraphicFile: "
+                                "cannot find the mesh file \"gone.obj\""),
+                 qPrintable(r.err));
+        QVERIFY(!QImage(dir.filePath("start.png")).isNull());
+    }
+
+    // --movie streams to ffmpeg when it is installed and says how to get it when it is not.
+    void movieNeedsFfmpeg()
+    {
+        QTemporaryDir dir;
+        const Run r = gaitsym({"-c", writeModel(dir), "--movie", "run.mp4", "--size", "160x120",
+                               "--fps", "10"},
+                              dir.path());
+        if (QStandardPaths::findExecutable("ffmpeg").isEmpty()) {
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY(r.err.contains("--movie needs ffmpeg, which is not installed"));
+            QVERIFY(r.err.contains("apt-get install ffmpeg"));
+            QVERIFY(!QFile::exists(dir.filePath("run.mp4")));
+        } else {
+            QCOMPARE(r.exitCode, 0);
+            QVERIFY(QFileInfo(dir.filePath("run.mp4")).size() > 0);
+            QVERIFY(!QFile::exists(dir.filePath("run.partial.mp4")));
+        }
     }
 
     void bundledExampleRunsByDefault()

@@ -50,6 +50,9 @@ public:
     // The path as a polyline in world coordinates (via points and wrap arcs), for drawing.
     // Straps whose drawn path costs more than their force geometry build it on demand.
     virtual const std::vector<Eigen::Vector3d> &path() const { return m_path; }
+    // Recomputes the path and force points only, keeping the length and velocity (for
+    // drawing a strap that the step loop does not update).
+    void updatePath() { computeGeometry(); }
     void applyTension(double tension) const;
     // Bodies the strap attaches to or wraps over (each once).
     std::vector<Body *> bodies() const;

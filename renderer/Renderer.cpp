@@ -1,0 +1,536 @@
+// Renderer: shapes, shaders and the draw list.
+#include "Renderer.h"
+
+#include "Shaders.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace gaitsym::render {
+
+Colour activationColour(double activation, float alpha)
+{
+    const double a = std::clamp(activation, 0.0, 1.0);
+    const double g = a < 0.5 ? 2 * a : 2 * (1 - a);
+    return {float(1 - a), float(g), float(a), alpha};
+}
+
+namespace {
+
+struct Shape {
+    std::vector<Eigen::Vector3f> vertices;
+    std::vector<std::uint32_t> indices;
+    void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c)
+    {
+        indices.insert(indices.end(), {a, b, c});
+    }
+};
+
+// Unit sphere about the origin; triangles anticlockwise seen from outside.
+Shape sphereShape(int stacks, int slices)
+{
+    Shape s;
+    for (int i = 0; i <= stacks; ++i) {
+        const double theta = std::numbers::pi * i / stacks;
+        for (int j = 0; j <= slices; ++j) {
+            const double phi = 2 * std::numbers::pi * j / slices;
+            s.vertices.emplace_back(float(std::sin(theta) * std::cos(phi)),
+                                    float(std::sin(theta) * std::sin(phi)), float(std::cos(theta)));
+        }
+    }
+    auto at = [&](int i, int j) { return std::uint32_t(i * (slices + 1) + j); };
+    for (int i = 0; i < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            if (i > 0)
+                s.triangle(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+            if (i < stacks - 1)
+                s.triangle(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+        }
+    return s;
+}
+
+// Unit-radius cylinder along Z from z = 0 to z = 1, with caps.
+Shape cylinderShape(int slices)
+{
+    Shape s;
+    for (int j = 0; j < slices; ++j) {
+        const double phi = 2 * std::numbers::pi * j / slices;
+        const float x = float(std::cos(phi)), y = float(std::sin(phi));
+        s.vertices.emplace_back(x, y, 0.0f);
+        s.vertices.emplace_back(x, y, 1.0f);
+    }
+    const auto bottomCentre = std::uint32_t(s.vertices.size());
+    s.vertices.emplace_back(0.0f, 0.0f, 0.0f);
+    s.vertices.emplace_back(0.0f, 0.0f, 1.0f);
+    const std::uint32_t topCentre = bottomCentre + 1;
+    for (int j = 0; j < slices; ++j) {
+        const auto b0 = std::uint32_t(2 * j), t0 = b0 + 1;
+        const auto b1 = std::uint32_t(2 * ((j + 1) % slices)), t1 = b1 + 1;
+        s.triangle(b0, b1, t1);
+        s.triangle(b0, t1, t0);
+        s.triangle(topCentre, t0, t1);
+        s.triangle(bottomCentre, b1, b0);
+    }
+    return s;
+}
+
+// Unit cube centred on the origin.
+Shape boxShape()
+{
+    Shape s;
+    const Eigen::Vector3f X = Eigen::Vector3f::UnitX(), Y = Eigen::Vector3f::UnitY(),
+                          Z = Eigen::Vector3f::UnitZ();
+    const std::array<std::array<Eigen::Vector3f, 2>, 6> faces = {
+        {{Y, Z}, {Z, Y}, {Z, X}, {X, Z}, {X, Y}, {Y, X}}};
+    for (const auto &[u, v] : faces) {
+        const Eigen::Vector3f c = 0.5f * u.cross(v);
+        const auto first = std::uint32_t(s.vertices.size());
+        s.vertices.push_back(c + 0.5f * (-u - v));
+        s.vertices.push_back(c + 0.5f * (u - v));
+        s.vertices.push_back(c + 0.5f * (u + v));
+        s.vertices.push_back(c + 0.5f * (-u + v));
+        s.triangle(first, first + 1, first + 2);
+        s.triangle(first, first + 2, first + 3);
+    }
+    return s;
+}
+
+Shape quadShape()
+{
+    Shape s;
+    s.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    s.indices = {0, 1, 2, 0, 2, 3};
+    return s;
+}
+
+Eigen::Matrix4f poseMatrix(const scene::Pose &pose)
+{
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.block<3, 3>(0, 0) = pose.orientation.normalized().toRotationMatrix().cast<float>();
+    m.block<3, 1>(0, 3) = pose.position.cast<float>();
+    return m;
+}
+
+Eigen::Matrix4f scaleMatrix(const Eigen::Vector3d &s)
+{
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m(0, 0) = float(s.x());
+    m(1, 1) = float(s.y());
+    m(2, 2) = float(s.z());
+    return m;
+}
+
+// Any two unit vectors completing n to a right-handed frame (u × v = n).
+void planeAxes(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v)
+{
+    const Eigen::Vector3d helper =
+        std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    v = n.cross(helper).normalized();
+    u = v.cross(n);
+}
+
+bool compileShader(const GlFunctions &gl, GLenum type, const char *source, GLuint &shader,
+                   std::string &error)
+{
+    shader = gl.CreateShader(type);
+    gl.ShaderSource(shader, 1, &source, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok)
+        return true;
+    char log[2048] = {};
+    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error = std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+            " shader does not compile: " + log;
+    return false;
+}
+
+} // namespace
+
+bool Renderer::initialise(ProcResolver resolve, void *context, std::string &error)
+{
+    if (!m_gl.load(resolve, context, error))
+        return false;
+    GLuint vs = 0, fs = 0;
+    if (!compileShader(m_gl, GL_VERTEX_SHADER, shaders::sceneVert, vs, error) ||
+        !compileShader(m_gl, GL_FRAGMENT_SHADER, shaders::sceneFrag, fs, error))
+        return false;
+    m_program = m_gl.CreateProgram();
+    m_gl.AttachShader(m_program, vs);
+    m_gl.AttachShader(m_program, fs);
+    m_gl.LinkProgram(m_program);
+    m_gl.DeleteShader(vs);
+    m_gl.DeleteShader(fs);
+    GLint ok = 0;
+    m_gl.GetProgramiv(m_program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[2048] = {};
+        m_gl.GetProgramInfoLog(m_program, sizeof log, nullptr, log);
+        error = std::string("the shaders do not link: ") + log;
+        m_gl.DeleteProgram(m_program);
+        m_program = 0;
+        return false;
+    }
+    auto uniform = [&](const char *name) { return m_gl.GetUniformLocation(m_program, name); };
+    m_uModel = uniform("uModel");
+    m_uViewProjection = uniform("uViewProjection");
+    m_uColour = uniform("uColour");
+    m_uMode = uniform("uMode");
+    m_uEye = uniform("uEye");
+    m_uGridColour = uniform("uGridColour");
+    m_uGridU = uniform("uGridU");
+    m_uGridV = uniform("uGridV");
+    m_uGridSpacing = uniform("uGridSpacing");
+
+    const Shape sphere = sphereShape(12, 24), cylinder = cylinderShape(24), box = boxShape(),
+                quad = quadShape();
+    m_sphere = upload(sphere.vertices, sphere.indices);
+    m_cylinder = upload(cylinder.vertices, cylinder.indices);
+    m_box = upload(box.vertices, box.indices);
+    m_quad = upload(quad.vertices, quad.indices);
+    return true;
+}
+
+void Renderer::release()
+{
+    if (!m_program)
+        return;
+    auto free = [&](GpuMesh &m) {
+        m_gl.DeleteBuffers(1, &m.vbo);
+        m_gl.DeleteBuffers(1, &m.ebo);
+        m_gl.DeleteVertexArrays(1, &m.vao);
+        m = GpuMesh();
+    };
+    free(m_sphere);
+    free(m_cylinder);
+    free(m_box);
+    free(m_quad);
+    for (auto &[key, entry] : m_meshes)
+        free(entry.second);
+    m_meshes.clear();
+    m_gl.DeleteProgram(m_program);
+    m_program = 0;
+}
+
+std::string Renderer::description() const
+{
+    if (!m_program)
+        return "not initialised";
+    auto text = [&](GLenum name) {
+        const auto *s = reinterpret_cast<const char *>(m_gl.GetString(name));
+        return std::string(s ? s : "?");
+    };
+    return "OpenGL " + text(GL_VERSION) + " on " + text(GL_RENDERER);
+}
+
+Renderer::GpuMesh Renderer::upload(const std::vector<Eigen::Vector3f> &vertices,
+                                   const std::vector<std::uint32_t> &indices)
+{
+    GpuMesh m;
+    m_gl.GenVertexArrays(1, &m.vao);
+    m_gl.BindVertexArray(m.vao);
+    m_gl.GenBuffers(1, &m.vbo);
+    m_gl.BindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    m_gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Eigen::Vector3f)),
+                    vertices.data(), GL_STATIC_DRAW);
+    m_gl.GenBuffers(1, &m.ebo);
+    m_gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+    m_gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                    indices.data(), GL_STATIC_DRAW);
+    m_gl.EnableVertexAttribArray(0);
+    m_gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+    m_gl.BindVertexArray(0);
+    m.indexCount = GLsizei(indices.size());
+    return m;
+}
+
+const Renderer::GpuMesh &Renderer::meshFor(const std::shared_ptr<const scene::Mesh> &mesh)
+{
+    auto found = m_meshes.find(mesh.get());
+    if (found != m_meshes.end())
+        return found->second.second;
+    std::vector<std::uint32_t> indices;
+    indices.reserve(mesh->triangles.size() * 3);
+    for (const auto &t : mesh->triangles)
+        indices.insert(indices.end(), t.begin(), t.end());
+    GpuMesh gpu = upload(mesh->vertices, indices);
+    return m_meshes.emplace(mesh.get(), std::make_pair(mesh, gpu)).first->second.second;
+}
+
+void Renderer::addSphere(const Eigen::Vector3d &centre, double radius, Colour colour)
+{
+    Eigen::Matrix4f m = scaleMatrix(Eigen::Vector3d::Constant(radius));
+    m.block<3, 1>(0, 3) = centre.cast<float>();
+    m_items.push_back({&m_sphere, m, colour});
+}
+
+void Renderer::addCylinder(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius,
+                           Colour colour)
+{
+    const Eigen::Vector3d d = to - from;
+    const double length = d.norm();
+    if (!(length > 0) || !std::isfinite(length))
+        return;
+    scene::Pose pose;
+    pose.position = from;
+    pose.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), d);
+    m_items.push_back(
+        {&m_cylinder, poseMatrix(pose) * scaleMatrix({radius, radius, length}), colour});
+}
+
+void Renderer::addCentredCylinder(const scene::Pose &pose, double radius, double length,
+                                  Colour colour)
+{
+    const Eigen::Vector3d axis = pose.orientation * Eigen::Vector3d::UnitZ();
+    addCylinder(pose.position - 0.5 * length * axis, pose.position + 0.5 * length * axis, radius,
+                colour);
+}
+
+void Renderer::addAxes(const scene::Pose &pose, double size)
+{
+    const Colour colours[3] = {{1, 0, 0, 1}, {0, 0.8f, 0, 1}, {0, 0, 1, 1}};
+    for (int i = 0; i < 3; ++i)
+        addCylinder(pose.position, pose.toWorld(size * Eigen::Vector3d::Unit(i)), size / 40,
+                    colours[i]);
+}
+
+void Renderer::addFloor(const scene::Plane &plane, const Camera &camera, const RenderStyle &style)
+{
+    const Eigen::Vector3d n = plane.normal.normalized();
+    Eigen::Vector3d u, v;
+    planeAxes(n, u, v);
+    // A square as wide as the far clip distance, centred under the target.
+    const Eigen::Vector3d centre = camera.target - (n.dot(camera.target) - plane.offset) * n;
+    const double extent = std::max(camera.farClip, 4 * camera.distance);
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.block<3, 1>(0, 0) = (extent * u).cast<float>();
+    m.block<3, 1>(0, 1) = (extent * v).cast<float>();
+    m.block<3, 1>(0, 2) = n.cast<float>();
+    m.block<3, 1>(0, 3) = centre.cast<float>();
+    m_floorU = u;
+    m_floorV = v;
+    Item item{&m_quad, m, style.floor, 2, true};
+    m_items.push_back(item);
+}
+
+void Renderer::collect(const scene::Scene &scene, const Camera &camera, const RenderStyle &style)
+{
+    m_items.clear();
+    if (style.showFloor)
+        for (const auto &plane : scene.planes)
+            addFloor(plane, camera, style);
+    if (style.showAxes)
+        addAxes({}, style.environmentAxisSize);
+
+    if (style.showBodies)
+        for (const auto &body : scene.bodies) {
+            const Eigen::Matrix4f pose = poseMatrix(body.pose);
+            if (body.mesh && style.showMeshes && body.vertexSphereRadius > 0) {
+                for (const auto &v : body.mesh->vertices)
+                    addSphere(body.pose.toWorld(v.cast<double>()), body.vertexSphereRadius,
+                              style.body);
+            } else if (body.mesh && style.showMeshes) {
+                m_items.push_back(
+                    {&meshFor(body.mesh), pose, style.body, 0, body.twoSided, style.wireframe});
+            } else {
+                m_items.push_back({&m_box, pose * scaleMatrix(body.placeholderSize), style.body, 0,
+                                   false, style.wireframe});
+            }
+            if (style.showBodyAxes)
+                addAxes(body.pose, style.bodyAxisSize);
+        }
+
+    if (style.showGeoms)
+        for (const auto &geom : scene.geoms) {
+            switch (geom.shape) {
+            case scene::GeomShape::Sphere:
+                addSphere(geom.pose.position, geom.radius, style.geom);
+                break;
+            case scene::GeomShape::Capsule: {
+                const Eigen::Vector3d axis = geom.pose.orientation * Eigen::Vector3d::UnitZ();
+                addCentredCylinder(geom.pose, geom.radius, geom.length, style.geom);
+                addSphere(geom.pose.position + 0.5 * geom.length * axis, geom.radius, style.geom);
+                addSphere(geom.pose.position - 0.5 * geom.length * axis, geom.radius, style.geom);
+                break;
+            }
+            case scene::GeomShape::Box:
+                m_items.push_back(
+                    {&m_box, poseMatrix(geom.pose) * scaleMatrix(geom.size), style.geom});
+                break;
+            }
+        }
+
+    if (style.showMuscles)
+        for (const auto &muscle : scene.muscles) {
+            const Colour colour = style.activationColours
+                                      ? activationColour(muscle.activation, style.strap.a)
+                                      : style.strap;
+            for (size_t i = 0; i + 1 < muscle.path.size(); ++i) {
+                addCylinder(muscle.path[i], muscle.path[i + 1], style.strapRadius, colour);
+                if (i > 0)
+                    addSphere(muscle.path[i], style.strapRadius, colour);
+            }
+            if (style.showWrapCylinders)
+                for (const auto &c : muscle.cylinders)
+                    addCentredCylinder(c.pose, c.radius, style.strapCylinderLength,
+                                       style.strapCylinder);
+            if (style.showMuscleForces)
+                for (const auto &[point, force] : muscle.endForces)
+                    addCylinder(point, point + style.strapForceScale * force,
+                                style.strapForceRadius, style.strapForce);
+        }
+
+    if (style.showJoints)
+        for (const auto &joint : scene.joints) {
+            const double size = style.jointAxisSize;
+            switch (joint.shape) {
+            case scene::JointShape::Hinge:
+                addCylinder(joint.anchor - size * joint.axis1, joint.anchor + size * joint.axis1,
+                            size / 10, style.joint);
+                break;
+            case scene::JointShape::Ball:
+                addSphere(joint.anchor, size / 10, style.joint);
+                break;
+            case scene::JointShape::Universal:
+                addCylinder(joint.anchor - size * joint.axis1, joint.anchor + size * joint.axis1,
+                            size / 10, style.joint);
+                addCylinder(joint.anchor - size * joint.axis2, joint.anchor + size * joint.axis2,
+                            size / 10, style.joint);
+                break;
+            case scene::JointShape::Slider:
+                addCylinder(joint.end1, joint.end2, size / 10, style.joint);
+                break;
+            case scene::JointShape::None:
+                break;
+            }
+        }
+
+    if (style.showContacts)
+        for (const auto &contact : scene.contacts) {
+            addSphere(contact.position, 2 * style.geomForceRadius, style.geomForce);
+            if (style.showContactForces)
+                addCylinder(contact.position,
+                            contact.position + style.geomForceScale * contact.force,
+                            style.geomForceRadius, style.geomForce);
+        }
+
+    if (style.showReporters)
+        for (const auto &marker : scene.markers) {
+            switch (marker.kind) {
+            case scene::MarkerKind::Reporter:
+            case scene::MarkerKind::Marker:
+                addSphere(marker.position, style.reporterRadius, style.reporter);
+                break;
+            case scene::MarkerKind::DataTarget:
+                addSphere(marker.position, style.dataTargetRadius, style.dataTarget);
+                break;
+            case scene::MarkerKind::DataTargetCurrent:
+                addSphere(marker.position, style.dataTargetRadius, style.dataTarget);
+                addAxes({marker.position, Eigen::Quaterniond::Identity()},
+                        10 * style.dataTargetRadius);
+                break;
+            }
+        }
+}
+
+void Renderer::drawItem(const Item &item)
+{
+    if (item.twoSided)
+        m_gl.Disable(GL_CULL_FACE);
+    if (item.wireframe)
+        m_gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    m_gl.UniformMatrix4fv(m_uModel, 1, GL_FALSE, item.model.data());
+    const float colour[4] = {item.colour.r, item.colour.g, item.colour.b, item.colour.a};
+    m_gl.Uniform4fv(m_uColour, 1, colour);
+    m_gl.Uniform1i(m_uMode, item.mode);
+    m_gl.BindVertexArray(item.mesh->vao);
+    m_gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    if (item.wireframe)
+        m_gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (item.twoSided)
+        m_gl.Enable(GL_CULL_FACE);
+}
+
+void Renderer::draw(const scene::Scene &scene, const Camera &camera, const RenderStyle &style,
+                    int width, int height)
+{
+    if (!m_program || width <= 0 || height <= 0)
+        return;
+    collect(scene, camera, style);
+    // Opaque first, then the translucent ones from the most opaque (GaitSym 2014's order).
+    std::stable_sort(m_items.begin(), m_items.end(),
+                     [](const Item &a, const Item &b) { return a.colour.a > b.colour.a; });
+
+    m_gl.Viewport(0, 0, width, height);
+    m_gl.ClearColor(style.background.r, style.background.g, style.background.b, style.background.a);
+    m_gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    m_gl.Enable(GL_DEPTH_TEST);
+    m_gl.DepthFunc(GL_LEQUAL);
+    m_gl.Enable(GL_CULL_FACE);
+    m_gl.CullFace(GL_BACK);
+    m_gl.FrontFace(GL_CCW);
+    m_gl.Enable(GL_MULTISAMPLE);
+    m_gl.UseProgram(m_program);
+
+    const Eigen::Matrix4f viewProjection =
+        (camera.projection(double(width) / height) * camera.view()).cast<float>();
+    m_gl.UniformMatrix4fv(m_uViewProjection, 1, GL_FALSE, viewProjection.data());
+    const Eigen::Vector3f eye = camera.eye().cast<float>();
+    m_gl.Uniform3fv(m_uEye, 1, eye.data());
+
+    // GaitSym 2014's four lights (positions given Z-up; with Y up they turn with the axes).
+    struct Light {
+        Eigen::Vector3d direction, ambient, diffuse, specular;
+    };
+    const Light lights[4] = {
+        {{0.5, -1, 1}, Eigen::Vector3d::Constant(0.2), {0.3, 0.6, 0.3}, {0.4, 0.6, 0.4}},
+        {{0.5, 1, 1}, Eigen::Vector3d::Constant(0.2), {0.3, 0.3, 0.6}, {0.4, 0.4, 0.6}},
+        {{-1, 0, 0}, Eigen::Vector3d::Constant(0.2), {0.6, 0.3, 0.3}, {0.6, 0.4, 0.4}},
+        {{0, 0, -1},
+         Eigen::Vector3d::Constant(0.1),
+         Eigen::Vector3d::Constant(0.2),
+         Eigen::Vector3d::Constant(0.3)}};
+    for (int i = 0; i < 4; ++i) {
+        Eigen::Vector3d d = lights[i].direction;
+        if (camera.yUp)
+            d = Eigen::Vector3d(d.x(), d.z(), -d.y());
+        const std::string index = "[" + std::to_string(i) + "]";
+        auto set = [&](const char *name, const Eigen::Vector3d &value) {
+            const Eigen::Vector3f f = value.cast<float>();
+            m_gl.Uniform3fv(m_gl.GetUniformLocation(m_program, (name + index).c_str()), 1,
+                            f.data());
+        };
+        set("uLightDirection", d);
+        set("uLightAmbient", lights[i].ambient);
+        set("uLightDiffuse", lights[i].diffuse);
+        set("uLightSpecular", lights[i].specular);
+    }
+    const float grid[4] = {style.floorGrid.r, style.floorGrid.g, style.floorGrid.b,
+                           style.floorGrid.a};
+    m_gl.Uniform4fv(m_uGridColour, 1, grid);
+    const Eigen::Vector3f u = m_floorU.cast<float>(), v = m_floorV.cast<float>();
+    m_gl.Uniform3fv(m_uGridU, 1, u.data());
+    m_gl.Uniform3fv(m_uGridV, 1, v.data());
+    m_gl.Uniform1f(m_uGridSpacing, float(style.gridSpacing));
+
+    bool blending = false;
+    for (const Item &item : m_items) {
+        if (item.colour.a < 1 && !blending) {
+            m_gl.Enable(GL_BLEND);
+            m_gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+            m_gl.DepthMask(GL_FALSE);
+            blending = true;
+        }
+        drawItem(item);
+    }
+    if (blending) {
+        m_gl.DepthMask(GL_TRUE);
+        m_gl.Disable(GL_BLEND);
+    }
+    m_gl.BindVertexArray(0);
+    m_gl.UseProgram(0);
+}
+
+} // namespace gaitsym::render

@@ -1,0 +1,11 @@
+# renderer tests: drawn through OSMesa (no display), checked against hand-worked projections
+# and against committed golden images. Set GAITSYM_UPDATE_GOLDEN=1 to rewrite the golden images
+# on purpose (then look at them before committing).
+add_executable(tst_renderer tst_renderer.cpp)
+set_target_properties(tst_renderer PROPERTIES AUTOMOC ON)
+target_include_directories(tst_renderer PRIVATE ${PROJECT_SOURCE_DIR}/tests/simcore)
+target_link_libraries(tst_renderer PRIVATE simcore renderer Qt6::Test)
+target_compile_definitions(tst_renderer PRIVATE
+    GAITSYM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+add_test(NAME renderer COMMAND tst_renderer)
+set_tests_properties(renderer PROPERTIES LABELS "unit;render")

@@ -1,0 +1,553 @@
+// Renderer tests: pictures drawn through OSMesa, checked against what the camera predicts by
+// hand (a sphere's disc, a mesh's bounding box, the horizon), against the BODY mesh attributes'
+// documented effects, and against committed golden images.
+#include "Camera.h"
+#include "OffscreenRenderer.h"
+#include "TestModels.h"
+#include "scene/SceneBuilder.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+using namespace gaitsym;
+using namespace gaitsym::render;
+
+namespace {
+
+constexpr int kWidth = 480, kHeight = 360;
+
+// Pixels that differ from the (white) background by more than half: the drawn objects, with
+// anti-aliased edges counted when more than half covered.
+bool covered(const QImage &image, int x, int y)
+{
+    const QRgb p = image.pixel(x, y);
+    return 255 - std::min({qRed(p), qGreen(p), qBlue(p)}) > 128;
+}
+
+struct Coverage {
+    int left = 1 << 30, right = -1, top = 1 << 30, bottom = -1;
+    long long count = 0;
+    double sumX = 0, sumY = 0;
+    bool empty() const { return count == 0; }
+    double centreX() const { return sumX / count; }
+    double centreY() const { return sumY / count; }
+};
+
+Coverage coverage(const QImage &image)
+{
+    Coverage c;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            if (covered(image, x, y)) {
+                c.left = std::min(c.left, x);
+                c.right = std::max(c.right, x);
+                c.top = std::min(c.top, y);
+                c.bottom = std::max(c.bottom, y);
+                ++c.count;
+                c.sumX += x + 0.5;
+                c.sumY += y + 0.5;
+            }
+    return c;
+}
+
+// Pixels whose colour differs by more than `threshold` in some channel.
+long long differingPixels(const QImage &a, const QImage &b, int threshold = 24)
+{
+    if (a.size() != b.size())
+        return a.width() * a.height();
+    long long n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(q)) > threshold ||
+                std::abs(qGreen(p) - qGreen(q)) > threshold ||
+                std::abs(qBlue(p) - qBlue(q)) > threshold)
+                ++n;
+        }
+    return n;
+}
+
+// Only what a test puts in the scene: no floor, axes or joints.
+RenderStyle bareStyle()
+{
+    RenderStyle s;
+    s.showFloor = false;
+    s.showAxes = false;
+    s.showBodyAxes = false;
+    s.showJoints = false;
+    s.geom.a = 1;
+    return s;
+}
+
+// A box mesh [-sx/2, sx/2] × ... as OBJ, faces anticlockwise from outside (or reversed).
+void writeBoxObj(const QString &path, const Eigen::Vector3d &size, bool reversed = false)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QByteArray text;
+    for (int i = 0; i < 8; ++i)
+        text += QByteArray("v ") + QByteArray::number((i & 1 ? 0.5 : -0.5) * size.x()) + " " +
+                QByteArray::number((i & 2 ? 0.5 : -0.5) * size.y()) + " " +
+                QByteArray::number((i & 4 ? 0.5 : -0.5) * size.z()) + "\n";
+    // Vertex index = 1 + x + 2y + 4z. Each face anticlockwise seen from outside.
+    const int faces[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3},
+                             {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
+    for (const auto &q : faces) {
+        int v[4] = {q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1};
+        if (reversed)
+            std::swap(v[1], v[3]);
+        text += "f " + QByteArray::number(v[0]) + " " + QByteArray::number(v[1]) + " " +
+                QByteArray::number(v[2]) + " " + QByteArray::number(v[3]) + "\n";
+    }
+    f.write(text);
+}
+
+std::string bodyElement(const std::string &id, const std::string &position,
+                        const std::string &extra = "", const std::string &velocity = "0 0 0",
+                        const std::string &quaternion = "1 0 0 0",
+                        const std::string &moi = "0.02 0.02 0.02 0 0 0")
+{
+    return "<BODY ID=\"" + id + "\" Mass=\"1\" MOI=\"" + moi + "\" Position=\"" + position +
+           "\" Quaternion=\"" + quaternion + "\" LinearVelocity=\"" + velocity +
+           "\" AngularVelocity=\"0 0 0\" " + extra + "/>\n";
+}
+
+// A model written into a folder (so that its GraphicFile meshes resolve beside it), built, and
+// a scene builder for it.
+struct Loaded {
+    ModelDescription description;
+    std::unique_ptr<Simulation> sim;
+    std::unique_ptr<SceneBuilder> builder;
+};
+
+std::unique_ptr<Loaded> loadModel(const QTemporaryDir &dir, const std::string &elements,
+                                  const std::string &global = test::globalElement("", "0 0 0"),
+                                  MeshCache *cache = nullptr)
+{
+    const QString path = dir.filePath("model.xml");
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return nullptr;
+    // The first BODY is the fitness body.
+    std::string g = global;
+    const size_t idStart = elements.find("<BODY ID=\"") + 10;
+    g.replace(g.find("\"Ball\""), 6,
+              "\"" + elements.substr(idStart, elements.find('"', idStart) - idStart) + "\"");
+    std::string text = test::model(elements, g);
+    f.write(text.data(), qint64(text.size()));
+    f.close();
+    auto loaded = std::make_unique<Loaded>();
+    loaded->description = parseModelFile(path.toStdString(), ParseOptions());
+    if (loaded->description.diagnostics.hasErrors()) {
+        qWarning("%s", loaded->description.diagnostics.formatAll().c_str());
+        return nullptr;
+    }
+    loaded->sim = std::make_unique<Simulation>(loaded->description, SimulationOptions());
+    loaded->builder = std::make_unique<SceneBuilder>(*loaded->sim, SceneBuilderOptions(), cache);
+    return loaded;
+}
+
+Camera sideCamera(double distance = 5, double fov = 30)
+{
+    Camera c;
+    c.distance = distance;
+    c.fieldOfViewDegrees = fov;
+    c.nearClip = 0.1;
+    c.farClip = 100;
+    return c;
+}
+
+QRectF projectedBox(const Camera &camera, const std::vector<Eigen::Vector3d> &corners)
+{
+    double l = 1e30, r = -1e30, t = 1e30, b = -1e30;
+    for (const auto &p : corners) {
+        const Eigen::Vector2d q = camera.project(p, kWidth, kHeight);
+        l = std::min(l, q.x());
+        r = std::max(r, q.x());
+        t = std::min(t, q.y());
+        b = std::max(b, q.y());
+    }
+    return QRectF(QPointF(l, t), QPointF(r, b));
+}
+
+// The covered box's edges against the predicted one, within 2 px (pixel i spans [i, i+1]).
+void compareBox(const Coverage &c, const QRectF &predicted)
+{
+    QVERIFY(!c.empty());
+    QVERIFY2(std::abs(c.left - predicted.left()) <= 2,
+             qPrintable(QString("left %1 vs %2").arg(c.left).arg(predicted.left())));
+    QVERIFY2(std::abs(c.right + 1 - predicted.right()) <= 2,
+             qPrintable(QString("right %1 vs %2").arg(c.right + 1).arg(predicted.right())));
+    QVERIFY2(std::abs(c.top - predicted.top()) <= 2,
+             qPrintable(QString("top %1 vs %2").arg(c.top).arg(predicted.top())));
+    QVERIFY2(std::abs(c.bottom + 1 - predicted.bottom()) <= 2,
+             qPrintable(QString("bottom %1 vs %2").arg(c.bottom + 1).arg(predicted.bottom())));
+}
+
+} // namespace
+
+class TestRenderer : public QObject {
+    Q_OBJECT
+
+    std::unique_ptr<OffscreenRenderer> m_renderer;
+
+    QImage draw(const scene::Scene &s, const Camera &camera, const RenderStyle &style = bareStyle(),
+                int width = kWidth, int height = kHeight)
+    {
+        std::string error;
+        QImage image = m_renderer->render(s, camera.tracked(s), style, width, height, &error);
+        if (image.isNull())
+            qWarning("%s", error.c_str());
+        return image;
+    }
+
+    void checkGolden(const QImage &image, const QString &name)
+    {
+        const QString path = QString(GAITSYM_GOLDEN_DIR) + "/" + name;
+        if (qEnvironmentVariableIsSet("GAITSYM_UPDATE_GOLDEN")) {
+            QVERIFY(image.save(path));
+            qInfo("rewrote the golden image %s", qPrintable(path));
+            return;
+        }
+        QImage golden(path);
+        QVERIFY2(!golden.isNull(), qPrintable("missing golden image " + path +
+                                              " (GAITSYM_UPDATE_GOLDEN=1 writes it)"));
+        golden = golden.convertToFormat(QImage::Format_RGB888);
+        const long long differing = differingPixels(image, golden);
+        const long long allowed = image.width() * image.height() / 500; // 0.2%
+        if (differing > allowed)
+            image.save(QDir::temp().filePath("gaitsym-" + name));
+        QVERIFY2(differing <= allowed,
+                 qPrintable(QString("%1 pixels differ from %2 (allowed %3); the new picture is %4")
+                                .arg(differing)
+                                .arg(path)
+                                .arg(allowed)
+                                .arg(QDir::temp().filePath("gaitsym-" + name))));
+    }
+
+private slots:
+    void initTestCase()
+    {
+        std::string error;
+        m_renderer = OffscreenRenderer::create(error);
+        QVERIFY2(m_renderer, error.c_str());
+        qInfo("%s", m_renderer->renderer().description().c_str());
+    }
+
+    void cleanupTestCase() { m_renderer.reset(); }
+
+    // The camera's projection worked by hand: the target lands on the image centre, and a
+    // point d·tan(fov/2) above it on the top edge.
+    void projectionByHand()
+    {
+        Camera c = sideCamera(10, 40);
+        c.target = {1, 2, 3};
+        const Eigen::Vector2d centre = c.project(c.target, kWidth, kHeight);
+        QVERIFY(std::abs(centre.x() - kWidth / 2.0) < 1e-9);
+        QVERIFY(std::abs(centre.y() - kHeight / 2.0) < 1e-9);
+        const double up = 10 * std::tan(20 * std::numbers::pi / 180);
+        const Eigen::Vector2d top =
+            c.project(c.target + Eigen::Vector3d(0, 0, up), kWidth, kHeight);
+        QVERIFY(std::abs(top.y()) < 1e-9);
+        // Side view from -Y: +X is to the right.
+        QVERIFY(c.project(c.target + Eigen::Vector3d(0.1, 0, 0), kWidth, kHeight).x() > kWidth / 2);
+        QVERIFY((c.eye() - Eigen::Vector3d(1, -8, 3)).norm() < 1e-12);
+        setFrontView(c);
+        QVERIFY((c.eye() - Eigen::Vector3d(11, 2, 3)).norm() < 1e-12);
+        setTopView(c);
+        QVERIFY((c.eye() - Eigen::Vector3d(1, 2, 13)).norm() < 1e-12);
+        QVERIFY((c.up() - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
+    }
+
+    // A sphere of radius r at distance d covers a disc of radius f·r/√(d² − r²) pixels, f being
+    // the focal length in pixels, (h/2)/tan(fov/2).
+    void sphereDisc()
+    {
+        const double r = 0.5, d = 6, fov = 30;
+        scene::Scene s;
+        scene::Geom g;
+        g.shape = scene::GeomShape::Sphere;
+        g.radius = r;
+        s.geoms.push_back(g);
+        const QImage image = draw(s, sideCamera(d, fov));
+        QVERIFY(!image.isNull());
+        const Coverage c = coverage(image);
+        const double f = kHeight / 2.0 / std::tan(fov / 2 * std::numbers::pi / 180);
+        const double predicted = f * r / std::sqrt(d * d - r * r);
+        QVERIFY2(std::abs((c.right - c.left + 1) / 2.0 - predicted) <= 2,
+                 qPrintable(QString("width radius %1, predicted %2")
+                                .arg((c.right - c.left + 1) / 2.0)
+                                .arg(predicted)));
+        QVERIFY(std::abs((c.bottom - c.top + 1) / 2.0 - predicted) <= 2);
+        QVERIFY(std::abs(c.centreX() - kWidth / 2.0) <= 1);
+        QVERIFY(std::abs(c.centreY() - kHeight / 2.0) <= 1);
+        // The disc's area, π ρ², within the same 2 px on the radius.
+        const double area = double(c.count);
+        QVERIFY(std::abs(std::sqrt(area / std::numbers::pi) - predicted) <= 2);
+    }
+
+    // A mesh body's bounding box projects where the camera matrix says.
+    void meshBoundingBox()
+    {
+        QTemporaryDir dir;
+        writeBoxObj(dir.filePath("box.obj"), {0.4, 0.2, 0.6});
+        const Eigen::Quaterniond q(Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()));
+        char quaternion[128];
+        std::snprintf(quaternion, sizeof quaternion, "%.17g %.17g %.17g %.17g", q.w(), q.x(), q.y(),
+                      q.z());
+        auto loaded = loadModel(
+            dir, bodyElement("Box", "0.1 0 0.05", "GraphicFile=\"box.obj\"", "0 0 0", quaternion));
+        QVERIFY(loaded);
+        QCOMPARE(loaded->builder->diagnostics().items().size(), size_t(0));
+        const scene::Scene s = loaded->builder->build();
+        const Camera camera = sideCamera(4, 30);
+        std::vector<Eigen::Vector3d> corners;
+        for (int i = 0; i < 8; ++i)
+            corners.push_back(
+                Eigen::Vector3d(0.1, 0, 0.05) +
+                q * Eigen::Vector3d(i & 1 ? 0.2 : -0.2, i & 2 ? 0.1 : -0.1, i & 4 ? 0.3 : -0.3));
+        compareBox(coverage(draw(s, camera)), projectedBox(camera, corners));
+    }
+
+    // The floor's horizon: looking down by e from anywhere above a plane, the horizon is
+    // f·tan(e) pixels above the image centre.
+    void horizon()
+    {
+        scene::Scene s;
+        s.planes.push_back({});
+        Camera camera = sideCamera(3, 40);
+        camera.target = {0, 0, 1};
+        camera.elevationDegrees = 10;
+        camera.farClip = 5000;
+        RenderStyle style = bareStyle();
+        style.showFloor = true;
+        const QImage image = draw(s, camera, style);
+        int firstFloorRow = -1;
+        // The floor is pale: any pixel darker than the white sky by more than a few levels.
+        for (int y = 0; y < kHeight && firstFloorRow < 0; ++y)
+            if (qRed(image.pixel(kWidth / 2, y)) < 240)
+                firstFloorRow = y;
+        const double f = kHeight / 2.0 / std::tan(20 * std::numbers::pi / 180);
+        const double predicted = kHeight / 2.0 - f * std::tan(10 * std::numbers::pi / 180);
+        QVERIFY2(
+            std::abs(firstFloorRow - predicted) <= 2,
+            qPrintable(QString("horizon row %1, predicted %2").arg(firstFloorRow).arg(predicted)));
+    }
+
+    // Clockwise="true" on a mesh wound the other way draws the original; without it the mesh
+    // is inside out and draws differently.
+    void clockwiseRestoresWinding()
+    {
+        QTemporaryDir dir;
+        writeBoxObj(dir.filePath("box.obj"), {0.4, 0.3, 0.5});
+        writeBoxObj(dir.filePath("reversed.obj"), {0.4, 0.3, 0.5}, true);
+        Camera camera = sideCamera(3, 30);
+        camera.azimuthDegrees = 30;
+        camera.elevationDegrees = 25;
+        auto image = [&](const std::string &attributes) {
+            auto loaded = loadModel(dir, bodyElement("Box", "0 0 0", attributes));
+            return loaded ? draw(loaded->builder->build(), camera) : QImage();
+        };
+        const QImage original = image("GraphicFile=\"box.obj\"");
+        const QImage restored = image("GraphicFile=\"reversed.obj\" Clockwise=\"true\"");
+        const QImage insideOut = image("GraphicFile=\"reversed.obj\"");
+        QVERIFY(!original.isNull() && !restored.isNull() && !insideOut.isNull());
+        QCOMPARE(differingPixels(original, restored), 0LL);
+        QVERIFY(differingPixels(original, insideOut) > coverage(original).count / 10);
+    }
+
+    // BadMesh draws a one-sided mesh from both sides: a triangle facing away is culled without
+    // it and drawn with it.
+    void badMeshDrawsBothSides()
+    {
+        QTemporaryDir dir;
+        QFile sheet(dir.filePath("sheet.obj"));
+        QVERIFY(sheet.open(QIODevice::WriteOnly));
+        // Anticlockwise seen from +Y: its front faces away from the camera on -Y.
+        sheet.write("v -0.3 0 -0.3\nv 0.3 0 -0.3\nv 0 0 0.3\nf 1 3 2\n");
+        sheet.close();
+        const Camera camera = sideCamera(3, 30);
+        auto pixels = [&](const std::string &attributes) {
+            auto loaded = loadModel(dir, bodyElement("Sheet", "0 0 0", attributes));
+            return loaded ? coverage(draw(loaded->builder->build(), camera)).count : -1LL;
+        };
+        QCOMPARE(pixels("GraphicFile=\"sheet.obj\""), 0LL);
+        const long long both = pixels("GraphicFile=\"sheet.obj\" BadMesh=\"true\"");
+        // The triangle's area is 0.18 m² at 3 m: about 0.18 f²/9 pixels.
+        const double f = kHeight / 2.0 / std::tan(15 * std::numbers::pi / 180);
+        QVERIFY2(std::abs(both - 0.18 * f * f / 9) < 0.05 * 0.18 * f * f / 9,
+                 qPrintable(QString("%1 pixels, predicted %2").arg(both).arg(0.18 * f * f / 9)));
+    }
+
+    // Scale (three values) stretches the mesh about the body origin, then Offset moves it in
+    // the body frame: a unit cube with Scale="2 1 0.5" Offset="0.3 0 0.1" spans x in
+    // [-0.7, 1.3], y in [-0.5, 0.5], z in [-0.15, 0.35] about the COM.
+    void scaleAndOffset()
+    {
+        QTemporaryDir dir;
+        writeBoxObj(dir.filePath("cube.obj"), {1, 1, 1});
+        auto loaded = loadModel(dir, bodyElement("Cube", "0.2 0 0.4",
+                                                 "GraphicFile=\"cube.obj\" Scale=\"2 1 0.5\" "
+                                                 "Offset=\"0.3 0 0.1\""));
+        QVERIFY(loaded);
+        const scene::Scene s = loaded->builder->build();
+        QVERIFY(s.bodies.at(0).mesh);
+        const Eigen::AlignedBox3d &bounds = s.bodies[0].mesh->bounds;
+        QVERIFY((bounds.min() - Eigen::Vector3d(-0.7, -0.5, -0.15)).norm() < 1e-6);
+        QVERIFY((bounds.max() - Eigen::Vector3d(1.3, 0.5, 0.35)).norm() < 1e-6);
+        const Camera camera = sideCamera(8, 30);
+        std::vector<Eigen::Vector3d> corners;
+        for (int i = 0; i < 8; ++i)
+            corners.push_back(Eigen::Vector3d(0.2, 0, 0.4) + Eigen::Vector3d(i & 1 ? 1.3 : -0.7,
+                                                                             i & 2 ? 0.5 : -0.5,
+                                                                             i & 4 ? 0.35 : -0.15));
+        compareBox(coverage(draw(s, camera)), projectedBox(camera, corners));
+        // One value scales uniformly.
+        auto uniform =
+            loadModel(dir, bodyElement("Cube", "0 0 0", "GraphicFile=\"cube.obj\" Scale=\"0.5\""));
+        QVERIFY(uniform);
+        const Eigen::AlignedBox3d &b = uniform->builder->build().bodies.at(0).mesh->bounds;
+        QVERIFY((b.max() - Eigen::Vector3d(0.25, 0.25, 0.25)).norm() < 1e-6);
+    }
+
+    // With X tracking a body moving along X stays on the image's centre column; moving up as
+    // well, it leaves the centre row, which full follow keeps too.
+    void trackingKeepsTheBodyCentred()
+    {
+        QTemporaryDir dir;
+        const std::string elements =
+            bodyElement("Sled", "0 0 0", "", "2 0 0.5") + "<INTERFACE TrackBodyID=\"Sled\"/>\n";
+        auto loaded = loadModel(dir, elements, test::globalElement("", "0 0 0", "1e-3"));
+        QVERIFY(loaded);
+        Camera x = sideCamera(6, 30);
+        x.tracking = Tracking::FollowX;
+        Camera full = x;
+        full.tracking = Tracking::Follow;
+        Camera fixed = x;
+        fixed.tracking = Tracking::None;
+        double worstX = 0, worstFull = 0, driftY = 0, fixedDrift = 0;
+        for (int frame = 0; frame <= 10; ++frame) {
+            const scene::Scene s = loaded->builder->build();
+            const Coverage cx = coverage(draw(s, x)), cf = coverage(draw(s, full));
+            QVERIFY(!cx.empty() && !cf.empty());
+            worstX = std::max(worstX, std::abs(cx.centreX() - kWidth / 2.0));
+            driftY = std::max(driftY, std::abs(cx.centreY() - kHeight / 2.0));
+            worstFull = std::max({worstFull, std::abs(cf.centreX() - kWidth / 2.0),
+                                  std::abs(cf.centreY() - kHeight / 2.0)});
+            const Coverage still = coverage(draw(s, fixed));
+            fixedDrift = still.empty()
+                             ? 1e9
+                             : std::max(fixedDrift, std::abs(still.centreX() - kWidth / 2.0));
+            test::run(*loaded->sim, 100); // 0.1 s: 0.2 m along X, 0.05 m up
+        }
+        QVERIFY2(worstX <= 2, qPrintable(QString("X tracking: %1 px off centre").arg(worstX)));
+        QVERIFY2(worstFull <= 2, qPrintable(QString("full follow: %1 px off").arg(worstFull)));
+        QVERIFY(driftY > 20);     // X tracking does not follow height
+        QVERIFY(fixedDrift > 50); // and without tracking the body leaves the centre
+    }
+
+    // A GraphicFile that does not exist, or is not a mesh, is a located warning and the body
+    // is drawn as a box of its mass and inertia.
+    void missingOrBadMeshIsAWarningAndABox()
+    {
+        QTemporaryDir dir;
+        QFile junk(dir.filePath("junk.obj"));
+        QVERIFY(junk.open(QIODevice::WriteOnly));
+        junk.write("this is not a mesh\n\x01\x02\x03");
+        junk.close();
+        for (const char *file : {"nothere.obj", "junk.obj"}) {
+            auto loaded = loadModel(
+                dir, bodyElement("Bone", "0 0 0", std::string("GraphicFile=\"") + file + "\""));
+            QVERIFY(loaded);
+            const DiagnosticList &d = loaded->builder->diagnostics();
+            QCOMPARE(d.items().size(), size_t(1));
+            const std::string text = d.formatAll();
+            QVERIFY2(text.find("model.xml:") != std::string::npos &&
+                         text.find("GraphicFile") != std::string::npos &&
+                         text.find("Bone") != std::string::npos &&
+                         text.find("drawn as a box") != std::string::npos,
+                     text.c_str());
+            QCOMPARE(d.items()[0].location.line, 5);
+            const scene::Scene s = loaded->builder->build();
+            QVERIFY(!s.bodies.at(0).mesh);
+            // MOI 0.02 on each axis for 1 kg: a cube of edge √(6 × 0.02) = 0.346 m.
+            QVERIFY(std::abs(s.bodies[0].placeholderSize.x() - std::sqrt(0.12)) < 1e-9);
+            QVERIFY(coverage(draw(s, sideCamera())).count > 1000);
+        }
+    }
+
+    // A mesh file used by two bodies is read once.
+    void meshesAreReadOncePerFile()
+    {
+        QTemporaryDir dir;
+        writeBoxObj(dir.filePath("bone.obj"), {0.1, 0.1, 0.4});
+        MeshCache cache;
+        auto loaded = loadModel(dir,
+                                bodyElement("Left", "0 0.2 0", "GraphicFile=\"bone.obj\"") +
+                                    bodyElement("Right", "0 -0.2 0", "GraphicFile=\"bone.obj\""),
+                                test::globalElement("", "0 0 0"), &cache);
+        QVERIFY(loaded);
+        QCOMPARE(cache.size(), size_t(1));
+        const scene::Scene s = loaded->builder->build();
+        QVERIFY(s.bodies.at(0).mesh && s.bodies.at(1).mesh);
+    }
+
+    // The same pictures at any size: a sphere's disc scales with the image height.
+    void sizeIndependence()
+    {
+        scene::Scene s;
+        scene::Geom g;
+        g.radius = 0.5;
+        s.geoms.push_back(g);
+        const Coverage small = coverage(draw(s, sideCamera(6), bareStyle(), 320, 240));
+        const Coverage large = coverage(draw(s, sideCamera(6), bareStyle(), 1280, 960));
+        QVERIFY(std::abs((large.right - large.left + 1) - 4.0 * (small.right - small.left + 1)) <=
+                6);
+    }
+
+    // A fixed scene: a mesh body, each geom type, a wrapped muscle, a reporter and the floor,
+    // against its committed golden image.
+    void goldenScene()
+    {
+        QTemporaryDir dir;
+        writeBoxObj(dir.filePath("bone.obj"), {0.5, 0.12, 0.12});
+        const std::string elements =
+            "<ENVIRONMENT Plane=\"0 0 1 0\"/>\n" +
+            bodyElement("Thigh", "0 0 0.5", "GraphicFile=\"bone.obj\"") +
+            bodyElement("Shank", "0.5 0 0.3", "", "0 0 0", "0.9238795 0 0.3826834 0",
+                        "0.001 0.004 0.004 0 0 0") +
+            R"xml(<JOINT ID="Knee" Type="Hinge" Body1ID="Thigh" Body2ID="Shank" HingeAnchor="World 0.25 0 0.5" HingeAxis="World 0 1 0"/>
+<GEOM ID="Ball" Type="Sphere" BodyID="Shank" Position="Shank 0.2 0 0" Quaternion="Shank 1 0 0 0" Radius="0.08"/>
+<GEOM ID="Pill" Type="CappedCylinder" BodyID="Thigh" Position="Thigh -0.2 0.1 0.1" Quaternion="Thigh 0.7071068 0.7071068 0 0" Radius="0.04" Length="0.15"/>
+<GEOM ID="Block" Type="Box" BodyID="Thigh" Position="Thigh -0.3 0 -0.15" Quaternion="Thigh 1 0 0 0" Dimensions="0.1 0.2 0.1"/>
+<MUSCLE ID="Wrapped" Type="MinettiAlexander" PCA="0.0004" FibreLength="0.25" ForcePerUnitArea="300000" VMaxFactor="8" ActivationK="0.17"
+ Strap="CylinderWrap" OriginBodyID="Thigh" Origin="Thigh -0.1 -0.08 0.08" InsertionBodyID="Shank" Insertion="Shank 0.05 -0.08 -0.06"
+ CylinderBodyID="Thigh" CylinderPosition="Thigh 0.25 -0.08 0" CylinderRadius="-0.06" CylinderQuaternion="Thigh 0.7071068 0.7071068 0 0"/>
+<REPORTER ID="Marker" Type="Position" BodyID="Shank" Position="Shank -0.1 -0.1 0" Quaternion="Shank 1 0 0 0"/>
+)xml";
+        auto loaded = loadModel(dir, elements);
+        QVERIFY(loaded);
+        QCOMPARE(loaded->builder->diagnostics().items().size(), size_t(0));
+        const scene::Scene s = loaded->builder->build();
+        QCOMPARE(s.muscles.at(0).cylinders.size(), size_t(1));
+        QVERIFY(s.muscles[0].path.size() > 2); // the strap wraps at the start
+        Camera camera = sideCamera(2.2, 30);
+        camera.target = {0.25, 0, 0.35};
+        camera.azimuthDegrees = 25;
+        camera.elevationDegrees = 15;
+        RenderStyle style;
+        style.strapRadius = 0.01;
+        style.reporterRadius = 0.02;
+        const QImage image = draw(s, camera, style);
+        QVERIFY(!image.isNull());
+        checkGolden(image, "scene.png");
+    }
+};
+
+QTEST_APPLESS_MAIN(TestRenderer)
+#include "tst_renderer.moc"
