@@ -264,6 +264,57 @@ private slots:
         QVERIFY((c.up() - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
     }
 
+    // With Y up the same angles turn about Y: the side view's eye is on +Z (Z-up's -Y), up is
+    // +Y, and the model's YUp reaches the scene.
+    void yUpCamera()
+    {
+        Camera c = sideCamera(10, 40);
+        c.yUp = true;
+        QVERIFY((c.eye() - Eigen::Vector3d(0, 0, 10)).norm() < 1e-12);
+        QVERIFY((c.up() - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
+        const Eigen::Vector2d above = c.project({0, 1, 0}, kWidth, kHeight);
+        QVERIFY(above.y() < kHeight / 2.0 && std::abs(above.x() - kWidth / 2.0) < 1e-9);
+        QTemporaryDir dir;
+        auto loaded = loadModel(dir, bodyElement("B", "0 0 0"),
+                                test::globalElement("YUp=\"true\"", "0 -9.81 0"));
+        QVERIFY(loaded);
+        QVERIFY(loaded->builder->build().yUp);
+    }
+
+    // Markers: reporters where their body carries them, every position of a visible Vector data
+    // target (the next one in time marked), nothing for Visible="false"; contacts with forces.
+    void markersAndContacts()
+    {
+        QTemporaryDir dir;
+        const std::string elements =
+            "<ENVIRONMENT Plane=\"0 0 1 0\"/>\n" + bodyElement("Ball", "0 0 0.0999") +
+            R"xml(<GEOM ID="Foot" Type="Sphere" BodyID="Ball" Position="Ball 0 0 0" Quaternion="Ball 1 0 0 0" Radius="0.1"/>
+<REPORTER ID="Tip" Type="Position" BodyID="Ball" Position="Ball 0.1 0 0.2" Quaternion="Ball 1 0 0 0"/>
+<DATATARGET ID="Path" Type="Vector" TargetID="Ball" TargetTimes="0.1 0.2" TargetValues="1 2 3 4 5 6"/>
+<DATATARGET ID="Hidden" Type="Vector" TargetID="Ball" TargetTimes="0.1" TargetValues="7 8 9" Visible="false"/>
+)xml";
+        auto loaded = loadModel(dir, elements, test::globalElement("", "0 0 -9.81", "1e-3"));
+        QVERIFY(loaded);
+        test::run(*loaded->sim, 150);
+        const scene::Scene s = loaded->builder->build();
+        std::vector<scene::Marker> reporters, targets;
+        for (const auto &m : s.markers)
+            (m.kind == scene::MarkerKind::Reporter ? reporters : targets).push_back(m);
+        QCOMPARE(reporters.size(), size_t(1));
+        const Eigen::Vector3d tip = s.bodies[0].pose.toWorld({0.1, 0, 0.2});
+        QVERIFY((reporters[0].position - tip).norm() < 1e-12);
+        QCOMPARE(targets.size(), size_t(2));
+        QCOMPARE(targets[0].kind, scene::MarkerKind::DataTarget);
+        QCOMPARE(targets[1].kind, scene::MarkerKind::DataTargetCurrent); // t = 0.15: next is 0.2
+        QVERIFY((targets[1].position - Eigen::Vector3d(4, 5, 6)).norm() < 1e-12);
+        // The ball rests on the floor: its contacts carry its weight, 9.81 N upwards in all.
+        QVERIFY(!s.contacts.empty());
+        Eigen::Vector3d total = Eigen::Vector3d::Zero();
+        for (const auto &c : s.contacts)
+            total += c.force;
+        QVERIFY2(std::abs(total.z() - 9.81) < 0.5, qPrintable(QString::number(total.z())));
+    }
+
     // A sphere of radius r at distance d covers a disc of radius f·r/√(d² − r²) pixels, f being
     // the focal length in pixels, (h/2)/tan(fov/2).
     void sphereDisc()
