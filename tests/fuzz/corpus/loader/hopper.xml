@@ -36,12 +36,21 @@
   a deep crouch (Pelvis z = 0.689 m) and stays there, still, until the 3 s TimeLimit.
   The run aborts if the Pelvis drops below z = 0.45 m, i.e. if the hopper falls.
 
+  Constraint softness: GLOBAL CFM is 1e-8 (not the stiffer 1e-10). The hopper is exactly
+  symmetric and spends much of its run on rigid stops: the pelvis pitch stop (+-5 deg) and
+  both hips' flexion stops (37.6 deg) act together, and the two hip stops are exact mirror
+  images, so ODE's LCP meets redundant, exactly tied rows. With CFM 1e-10 a rounding-level
+  change (the last bits of one cylinder-wrap tangent point) was enough to make ODE's Dantzig
+  solver fail there ("LCP internal error, s <= 0") at t = 2.53 s. With CFM 1e-8 on every
+  joint and stop row it makes the same four hops at the same times (the score moves by
+  0.3%), with either rounding of the wrap and with any muscle's PCA changed by 1e-12 to 1e-5.
+
   Run it:  gaitsym -c hopper.xml
   (add -on LeftFoot -on RightFoot -on Pelvis to dump the feet and the pelvis)
 -->
 <GAITSYMODE>
   <IOCONTROL OldStyleInputs="false"/>
-  <GLOBAL IntegrationStepSize="1e-4" GravityVector="0 0 -9.81" ERP="0.2" CFM="1e-10"
+  <GLOBAL IntegrationStepSize="1e-4" GravityVector="0 0 -9.81" ERP="0.2" CFM="1e-8"
           ContactMaxCorrectingVel="0.5" ContactSurfaceLayer="0.0002" StepType="WorldStep"
           AllowInternalCollisions="false" AllowConnectedCollisions="false" BMR="0"
           TimeLimit="3" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
