@@ -31,15 +31,18 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
     const double d2 = std::hypot(i.x(), i.y());
     if (d1 <= r || d2 <= r)
         return false;
-    const double phi1 = std::acos(r / d1), phi2 = std::acos(r / d2);
-    const double l1 = d1 * std::sin(phi1), l2 = d2 * std::sin(phi2);
-    const double alpha1 = std::atan2(o.y(), o.x()) + phi1;
-    const double alpha2 = std::atan2(i.y(), i.x()) - phi2;
-    double rho = alpha2 - alpha1;
-    while (rho < 0)
+    // Tangent points: the direction to each end turned by φ = acos(r / d), anticlockwise for
+    // the origin and clockwise for the insertion (cos φ = r / d, sin φ = l / d), without
+    // evaluating the angles themselves.
+    const double l1 = std::sqrt(d1 * d1 - r * r), l2 = std::sqrt(d2 * d2 - r * r);
+    const double c1 = r / d1, s1 = l1 / d1, c2 = r / d2, s2 = l2 / d2;
+    const double ux = o.x() / d1, uy = o.y() / d1, vx = i.x() / d2, vy = i.y() / d2;
+    const double t1x = r * (ux * c1 - uy * s1), t1y = r * (ux * s1 + uy * c1);
+    const double t2x = r * (vx * c2 + vy * s2), t2y = r * (-vx * s2 + vy * c2);
+    // The arc from t1 anticlockwise to t2, in [0, 2π).
+    double rho = std::atan2(t1x * t2y - t1y * t2x, t1x * t2x + t1y * t2y);
+    if (rho < 0)
         rho += 2 * M_PI;
-    while (rho > 2 * M_PI)
-        rho -= 2 * M_PI;
     if (rho > M_PI || rho < 1e-10) {
         const Eigen::Vector3d line = i - o;
         out.length = line.norm();
@@ -52,11 +55,11 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
     const double dx = l1 + c + l2, dz = i.z() - o.z();
     const double z1 = o.z() + l1 / dx * dz;
     const double z2 = z1 + c / dx * dz;
-    out.t1 = Eigen::Vector3d(r * std::cos(alpha1), r * std::sin(alpha1), z1);
-    out.t2 = Eigen::Vector3d(r * std::cos(alpha2), r * std::sin(alpha2), z2);
+    out.t1 = Eigen::Vector3d(t1x, t1y, z1);
+    out.t2 = Eigen::Vector3d(t2x, t2y, z2);
     out.originDirection = (out.t1 - o).normalized();
     out.insertionDirection = (out.t2 - i).normalized();
-    out.arcStart = alpha1;
+
     out.arc = rho;
     out.length = std::sqrt(dx * dx + dz * dz);
     return true;
@@ -104,7 +107,7 @@ double CylinderWrapStrap::computeGeometry()
     m_forcePoints[1] = {m_insertion.body, iWorld, ui};
     m_frame = q;
     m_frameCentre = centre;
-    m_arcStart = w.arcStart;
+    m_t1 = w.t1;
     m_arc = w.arc;
     if (m_wrapping) {
         m_forcePoints[2] = {m_cylinderBody, toWorldPoint(w.t1), -uo};
@@ -128,8 +131,9 @@ const std::vector<Eigen::Vector3d> &CylinderWrapStrap::path() const
         return m_drawnPath;
     const double r = std::abs(m_radius), mirror = m_radius < 0 ? -1.0 : 1.0;
     m_drawnPath.assign(1, m_path[0]);
+    const double arcStart = std::atan2(m_t1.y(), m_t1.x());
     for (int k = 0; k <= 16; ++k) {
-        const double a = m_arcStart + m_arc * k / 16.0;
+        const double a = arcStart + m_arc * k / 16.0;
         const Eigen::Vector3d c(r * std::cos(a), mirror * r * std::sin(a),
                                 m_z1 + (m_z2 - m_z1) * k / 16.0);
         m_drawnPath.push_back(m_frameCentre + m_frame * c);

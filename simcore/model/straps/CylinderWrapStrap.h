@@ -25,7 +25,7 @@ public:
         double length = 0;
         Eigen::Vector3d originDirection, insertionDirection; // unit, pulling each end
         Eigen::Vector3d t1, t2;
-        double arcStart = 0, arc = 0;
+        double arc = 0;
     };
     static bool wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r, Wrap &out);
 
@@ -43,7 +43,8 @@ private:
     // The last wrap, for the drawn path: the cylinder frame in the world and the arc.
     Eigen::Quaterniond m_frame = Eigen::Quaterniond::Identity();
     Eigen::Vector3d m_frameCentre = Eigen::Vector3d::Zero();
-    double m_arcStart = 0, m_arc = 0, m_z1 = 0, m_z2 = 0;
+    Eigen::Vector3d m_t1 = Eigen::Vector3d::Zero(); // the first tangent point (cylinder frame)
+    double m_arc = 0, m_z1 = 0, m_z2 = 0;
     mutable std::vector<Eigen::Vector3d> m_drawnPath;
 };
 
