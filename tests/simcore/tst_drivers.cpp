@@ -17,14 +17,16 @@ using namespace gaitsym::test;
 namespace {
 
 // The sample times: 0.011 + 0.037 k for k = 0 … 19, none on a phase or step boundary.
-double sampleTime(int k) {
+double sampleTime(int k)
+{
     return 0.011 + 0.037 * k;
 }
 using Samples = std::array<double, 20>;
 
 // A base welded to the world and a forearm on a hinge about Y at (0, 0, 1), with a flexor from
 // 0.25 m above the elbow to 0.05 m along the forearm.
-std::string forearm(const std::string &extra) {
+std::string forearm(const std::string &extra)
+{
     return R"(
 <BODY ID="Base" Mass="5" MOI="0.05 0.05 0.05 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
  LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
@@ -40,13 +42,15 @@ std::string forearm(const std::string &extra) {
 }
 
 // Loads the forearm model with extra elements, in gravity, the forearm as the fitness body.
-std::unique_ptr<Simulation> loadForearm(const std::string &extra) {
+std::unique_ptr<Simulation> loadForearm(const std::string &extra)
+{
     std::string global = globalElement();
     global.replace(global.find("\"Ball\""), 6, "\"Forearm\"");
     return load(model(forearm(extra), global));
 }
 
-const Driver &driverOf(const Simulation &sim, const std::string &id) {
+const Driver &driverOf(const Simulation &sim, const std::string &id)
+{
     for (const auto &d : sim.drivers())
         if (d->id() == id)
             return *d;
@@ -55,29 +59,45 @@ const Driver &driverOf(const Simulation &sim, const std::string &id) {
 
 // The controller run: the muscle's length relative to its target over time.
 struct ControllerRun {
-    double worstAfterSettling = 0; // the largest |L / L_target − 1| after the settling time
-    double meanAfterSettling = 0;  // its mean
+    double worstAfterSettling = 0;      // the largest |L / L_target − 1| after the settling time
+    double meanAfterSettling = 0;       // its mean
+    double signedMeanAfterSettling = 0; // the mean of L / L_target − 1 itself
     double finalError = 0;
     double finalActivation = 0;
     bool loaded = false;
 };
 
-ControllerRun runController(double kp, double ki, double kd, double settle, double duration) {
+// The controller holding the flexor at 0.96 × NominalLength (0.24 m). With loadRate > 0 an
+// antagonist under the elbow ("Load") pulls the forearm down harder and harder: its activation
+// rises linearly from 0 at loadRate per second, so the flexor's activation has to keep rising.
+ControllerRun runController(double kp, double ki, double kd, double settle, double duration,
+                            double loadRate = 0)
+{
     const double nominal = 0.25, target = 0.96; // a target length of 0.24 m
-    auto sim = loadForearm(R"(
-<CONTROLLER ID="Hold" Type="PIDMuscleLength" MuscleID="Flexor" NominalLength="0.25" Kp=")" +
-                           QString::number(kp, 'g', 17).toStdString() + R"(" Ki=")" +
-                           QString::number(ki, 'g', 17).toStdString() + R"(" Kd=")" +
-                           QString::number(kd, 'g', 17).toStdString() + R"("/>
+    std::string extra = R"xml(
+<CONTROLLER ID="Hold" Type="PIDMuscleLength" MuscleID="Flexor" NominalLength="0.25" Kp=")xml" +
+                        QString::number(kp, 'g', 17).toStdString() + R"xml(" Ki=")xml" +
+                        QString::number(ki, 'g', 17).toStdString() + R"xml(" Kd=")xml" +
+                        QString::number(kd, 'g', 17).toStdString() + R"xml("/>
 <DRIVER ID="Target" Type="Fixed" Target="Hold" Value="0.96"/>
-)");
+)xml";
+    if (loadRate > 0)
+        extra += R"xml(
+<MUSCLE ID="Load" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="Base"
+ Origin="Base 0 0 -0.25" InsertionBodyID="Forearm" Insertion="Forearm -0.1 0 0" PCA="0.0004"
+ FibreLength="0.25" ForcePerUnitArea="300000" VMaxFactor="8" ActivationK="0.17"/>
+<DRIVER ID="LoadRamp" Type="Step" Target="Load" LinearInterpolation="true"
+ DurationValuePairs="0 0 100 )xml" +
+                 QString::number(100 * loadRate, 'g', 17).toStdString() + R"xml("/>
+)xml";
+    auto sim = loadForearm(extra);
     ControllerRun result;
     if (!sim)
         return result;
     result.loaded = true;
     const Strap &strap = sim->muscles()[0]->strap();
     const long long steps = llround(duration / 1e-4), settleSteps = llround(settle / 1e-4);
-    double sum = 0;
+    double sum = 0, signedSum = 0;
     long long counted = 0;
     for (long long n = 0; n < steps; ++n) {
         sim->step();
@@ -85,11 +105,13 @@ ControllerRun runController(double kp, double ki, double kd, double settle, doub
         if (n >= settleSteps) {
             result.worstAfterSettling = std::max(result.worstAfterSettling, std::abs(error));
             sum += std::abs(error);
+            signedSum += error;
             ++counted;
         }
         result.finalError = error;
     }
     result.meanAfterSettling = counted ? sum / counted : 0;
+    result.signedMeanAfterSettling = counted ? signedSum / counted : 0;
     result.finalActivation = sim->controllers()[0]->activation();
     return result;
 }
@@ -100,7 +122,8 @@ class TestDrivers : public QObject {
     Q_OBJECT
 
 private slots:
-    void everyDriverTypeMatchesHandWorkedValues() {
+    void everyDriverTypeMatchesHandWorkedValues()
+    {
         auto sim = loadForearm(R"(
 <DRIVER ID="CyclicStep" Type="Cyclic" Target="Flexor" DurationValuePairs="0.1 1 0.2 2 0.3 3"
  PhaseDelay="0.25"/>
@@ -186,7 +209,8 @@ private slots:
         QCOMPARE(sim->cycleTime(), 0.5);
     }
 
-    void cyclicDriverRepeatsEveryCycle() {
+    void cyclicDriverRepeatsEveryCycle()
+    {
         auto sim = loadForearm(R"(
 <DRIVER ID="D" Type="Cyclic" Target="Flexor" DurationValuePairs="0.1 1 0.2 2 0.3 3"
  PhaseDelay="0.4" LinearInterpolation="true"/>
@@ -204,7 +228,8 @@ private slots:
         QVERIFY(std::abs(d.value(0) - 2.6) < 1e-12);
     }
 
-    void pidMuscleLengthControllerFollowsTheGaitSym2014Rule() {
+    void pidMuscleLengthControllerFollowsTheGaitSym2014Rule()
+    {
         // Replayed step by step from the strap length the controller sees (that of the previous
         // step): e = setpoint − L / NominalLength, I += e h, D = (e − e_prev) / h, activation =
         // clamp(previous − (Kp e + Ki I + Kd D), 0, 1); I and e_prev restart when the
@@ -243,7 +268,8 @@ private slots:
         QVERIFY(std::abs(muscle.activation() - activation) < 1e-12);
     }
 
-    void pidMuscleLengthControllerHoldsTheTargetLength() {
+    void pidMuscleLengthControllerHoldsTheTargetLength()
+    {
         // The forearm hangs under gravity from the flexor (length 0.255 m at the start); the
         // controller's Fixed driver asks for 0.96 × NominalLength 0.25 = 0.24 m.
         const ControllerRun run = runController(0.002, 0, 0.001, 1.0, 3.0);
@@ -255,7 +281,8 @@ private slots:
         QVERIFY(run.finalActivation > 0.1 && run.finalActivation < 0.5);
     }
 
-    void pidSteadyStateErrorNeedsTheIntegratingTerm() {
+    void pidSteadyStateErrorNeedsTheIntegratingTerm()
+    {
         // Because each step subtracts the PID output from the previous activation, the terms act
         // on the activation one order up: Kd e (per step) sums to a proportional term, Kp e to
         // an integral and Ki ∫e to a double integral. With Kd alone the forearm settles with a
@@ -271,6 +298,70 @@ private slots:
                  qPrintable(QString::number(proportional.finalError)));
         QVERIFY(std::abs(integrating.finalError) < 0.02 * proportional.finalError);
         QVERIFY(integrating.meanAfterSettling < 0.1 * proportional.meanAfterSettling);
+    }
+
+    void pidIntegralGainRemovesTheLagBehindASteadilyGrowingLoad()
+    {
+        // Under GaitSym 2014's law (activation = previous − output) the terms act one order up
+        // on the activation: Kd e is a proportional term (gain Kd / h), Kp e an integral one
+        // (Kp / h) and Ki ∫e a double integral (Ki / h). Against a load that grows steadily the
+        // activation has to rise at a constant rate r, and with Ki = 0 that leaves a constant lag
+        // e = r h / Kp (here r ≈ 0.045 /s: 0.045 × 1e-4 / 0.002 / 0.96 = 2.3e-3). Raising Ki
+        // from 0 removes it, up to where the loop starts to ring (Ki = 0.01 is worse again).
+        const double kp = 0.002, kd = 0.001, rate = 0.05;
+        const ControllerRun lag = runController(kp, 0, kd, 7.0, 10.0, rate);
+        const ControllerRun someKi = runController(kp, 0.001, kd, 7.0, 10.0, rate);
+        const ControllerRun moreKi = runController(kp, 0.002, kd, 7.0, 10.0, rate);
+        QVERIFY(lag.loaded && someKi.loaded && moreKi.loaded);
+        // Ki = 0: a steady lag (the muscle a little long), the same over the last 3 s.
+        QVERIFY2(lag.signedMeanAfterSettling > 1.5e-3 && lag.signedMeanAfterSettling < 3.5e-3,
+                 qPrintable(QString::number(lag.signedMeanAfterSettling)));
+        QVERIFY(lag.worstAfterSettling - lag.meanAfterSettling < 1e-4);
+        // Raising Ki lowers the error over the same window.
+        QVERIFY2(someKi.meanAfterSettling < 0.25 * lag.meanAfterSettling,
+                 qPrintable(QString::number(someKi.meanAfterSettling)));
+        QVERIFY2(moreKi.meanAfterSettling < 0.01 * lag.meanAfterSettling,
+                 qPrintable(QString::number(moreKi.meanAfterSettling)));
+        // Each reaches the target within 2% by 2 s and stays there, with the load still rising.
+        for (double ki : {0.0, 0.001, 0.002}) {
+            const ControllerRun held = runController(kp, ki, kd, 2.0, 10.0, rate);
+            QVERIFY2(held.worstAfterSettling < 0.02,
+                     qPrintable(QString("Ki %1: %2").arg(ki).arg(held.worstAfterSettling)));
+            QVERIFY(held.finalActivation > 0.5 && held.finalActivation < 0.9);
+        }
+    }
+
+    void pidIntegralGainAddsNothingAgainstAConstantLoad()
+    {
+        // Against gravity alone Kp (integrating under this law) already takes the error to 0,
+        // so there is no steady-state error for Ki to remove: with Ki it only settles later.
+        const ControllerRun none = runController(0.002, 0, 0.001, 7.0, 10.0);
+        const ControllerRun withKi = runController(0.002, 0.002, 0.001, 7.0, 10.0);
+        QVERIFY(none.loaded && withKi.loaded);
+        QVERIFY2(none.worstAfterSettling < 1e-6,
+                 qPrintable(QString::number(none.worstAfterSettling)));
+        QVERIFY2(withKi.worstAfterSettling < 1e-3,
+                 qPrintable(QString::number(withKi.worstAfterSettling)));
+        QVERIFY(none.meanAfterSettling <= withKi.meanAfterSettling);
+    }
+
+    void pidIntegralGainWithoutKpDoesNotSettle()
+    {
+        // With Kp = 0 the loop has a proportional term (Kd) and a double integral (Ki) but no
+        // single integral: its characteristic polynomial lacks a term, so by the Routh-Hurwitz
+        // test no Ki > 0 is stable. Kd alone holds a steady offset; adding Ki makes it swing more
+        // and more instead of removing the offset.
+        const ControllerRun offset = runController(0, 0, 0.001, 7.0, 10.0);
+        const ControllerRun middle = runController(0, 1e-4, 0.001, 4.0, 7.0);
+        const ControllerRun late = runController(0, 1e-4, 0.001, 7.0, 10.0);
+        QVERIFY(offset.loaded && middle.loaded && late.loaded);
+        QVERIFY(offset.worstAfterSettling - offset.meanAfterSettling < 1e-4);
+        QVERIFY2(late.worstAfterSettling > 0.02,
+                 qPrintable(QString::number(late.worstAfterSettling)));
+        QVERIFY2(
+            late.worstAfterSettling > middle.worstAfterSettling,
+            qPrintable(
+                QString("%1 then %2").arg(middle.worstAfterSettling).arg(late.worstAfterSettling)));
     }
 };
 
