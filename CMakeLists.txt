@@ -28,6 +28,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_subdirectory(simcore)
 add_subdirectory(renderer)
 add_subdirectory(app/cli)
+# The desktop application: in the normal build (the sanitizer tree tests the core and the
+# command line, as the GUI tests need a display).
+if(NOT GAITSYM_SANITIZE)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
+    add_subdirectory(app/gui)
+endif()
 
 if(GAITSYM_BUILD_TESTS)
     enable_testing()

@@ -1,0 +1,507 @@
+// MainWindow: menus, docks, and the traffic with the simulation thread.
+#include "MainWindow.h"
+
+#include "XmlHighlighter.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTextBlock>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+namespace gaitsym::gui {
+
+namespace {
+constexpr int kMaxRecent = 10;
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
+{
+    setWindowTitle("GaitSym");
+    setAcceptDrops(true);
+    m_viewport = new Viewport(this);
+
+    auto *central = new QWidget(this);
+    auto *layout = new QVBoxLayout(central);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    m_banner = new QWidget(central);
+    auto *bannerLayout = new QHBoxLayout(m_banner);
+    m_bannerText = new QLabel(m_banner);
+    auto *bannerReload = new QPushButton("Reload", m_banner);
+    auto *bannerIgnore = new QPushButton("Ignore", m_banner);
+    bannerLayout->addWidget(m_bannerText, 1);
+    bannerLayout->addWidget(bannerReload);
+    bannerLayout->addWidget(bannerIgnore);
+    m_banner->setStyleSheet("background: #fff3c4;");
+    m_banner->hide();
+    connect(bannerReload, &QPushButton::clicked, this, [this] {
+        m_banner->hide();
+        reload();
+    });
+    connect(bannerIgnore, &QPushButton::clicked, m_banner, &QWidget::hide);
+    layout->addWidget(m_banner);
+    layout->addWidget(m_viewport, 1);
+    setCentralWidget(central);
+
+    m_readout = new QLabel("No model", this);
+    statusBar()->addPermanentWidget(m_readout);
+
+    buildDocks();
+    buildMenus();
+
+    m_worker = new SimulationWorker();
+    m_worker->moveToThread(&m_thread);
+    connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
+    connect(m_worker, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
+    connect(m_worker, &SimulationWorker::loadFailed, this, &MainWindow::onLoadFailed);
+    connect(m_worker, &SimulationWorker::frame, this, &MainWindow::onFrame);
+    m_thread.setObjectName("simulation");
+    m_thread.start();
+    QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection, Q_ARG(int, m_stride));
+    connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
+
+    QSettings settings;
+    restoreGeometry(settings.value("MainWindowGeometry").toByteArray());
+    restoreState(settings.value("MainWindowState").toByteArray());
+    updateRecentMenu();
+    resize(1200, 800);
+}
+
+MainWindow::~MainWindow()
+{
+    m_thread.quit();
+    m_thread.wait();
+}
+
+void MainWindow::buildDocks()
+{
+    auto *statusDock = new QDockWidget("Status", this);
+    statusDock->setObjectName("StatusDock");
+    m_status = new QListWidget(statusDock);
+    m_status->setWordWrap(true);
+    statusDock->setWidget(m_status);
+    addDockWidget(Qt::BottomDockWidgetArea, statusDock);
+    connect(m_status, &QListWidget::itemActivated, this, &MainWindow::diagnosticActivated);
+    connect(m_status, &QListWidget::itemClicked, this, &MainWindow::diagnosticActivated);
+
+    auto *editorDock = new QDockWidget("Model file", this);
+    editorDock->setObjectName("EditorDock");
+    auto *panel = new QWidget(editorDock);
+    auto *v = new QVBoxLayout(panel);
+    v->setContentsMargins(2, 2, 2, 2);
+    m_editor = new QPlainTextEdit(panel);
+    m_editor->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_editor->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    new XmlHighlighter(m_editor->document());
+    auto *buttons = new QHBoxLayout();
+    auto *apply = new QPushButton("Apply", panel);
+    apply->setToolTip("Load the edited text into the simulation, keeping the camera");
+    auto *save = new QPushButton("Save", panel);
+    buttons->addWidget(apply);
+    buttons->addWidget(save);
+    buttons->addStretch(1);
+    v->addWidget(m_editor, 1);
+    v->addLayout(buttons);
+    editorDock->setWidget(panel);
+    addDockWidget(Qt::RightDockWidgetArea, editorDock);
+    resizeDocks({statusDock}, {150}, Qt::Vertical);
+    resizeDocks({editorDock}, {380}, Qt::Horizontal);
+    connect(apply, &QPushButton::clicked, this, &MainWindow::applyEditor);
+    connect(save, &QPushButton::clicked, this, &MainWindow::saveEditor);
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu *file = menuBar()->addMenu("&File");
+    file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::openDialog);
+    m_recentMenu = file->addMenu("Open &Recent");
+    file->addAction("&Reload", QKeySequence("Ctrl+R"), this, &MainWindow::reload);
+    file->addSeparator();
+    file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *sim = menuBar()->addMenu("&Simulation");
+    m_runAction = sim->addAction("&Run", QKeySequence("Space"), this, &MainWindow::toggleRun);
+    sim->addAction("&Step", QKeySequence("Ctrl+T"), this, [this] { stepSimulation(1); });
+    sim->addAction("Step &Frame", QKeySequence("Ctrl+F"), this, &MainWindow::stepFrame);
+    sim->addAction("Res&tart", QKeySequence("Ctrl+Shift+R"), this, &MainWindow::restartSimulation);
+
+    QMenu *view = menuBar()->addMenu("&View");
+    view->addAction("&Front", QKeySequence("Ctrl+1"), this, &MainWindow::showFrontView);
+    view->addAction("&Right", QKeySequence("Ctrl+2"), this, &MainWindow::showRightView);
+    view->addAction("&Top", QKeySequence("Ctrl+3"), this, &MainWindow::showTopView);
+    view->addAction("Frame the &Model", QKeySequence("Ctrl+0"), m_viewport, &Viewport::frameScene);
+    view->addSeparator();
+    struct Toggle {
+        const char *name;
+        bool render::RenderStyle::*flag;
+    };
+    const Toggle toggles[] = {{"Bodies", &render::RenderStyle::showBodies},
+                              {"Meshes", &render::RenderStyle::showMeshes},
+                              {"Geoms", &render::RenderStyle::showGeoms},
+                              {"Muscles", &render::RenderStyle::showMuscles},
+                              {"Joints", &render::RenderStyle::showJoints},
+                              {"Reporters", &render::RenderStyle::showReporters},
+                              {"Contacts", &render::RenderStyle::showContacts},
+                              {"Floor", &render::RenderStyle::showFloor},
+                              {"Wireframe", &render::RenderStyle::wireframe}};
+    for (const Toggle &t : toggles) {
+        QAction *a = view->addAction(t.name);
+        a->setCheckable(true);
+        a->setChecked(m_viewport->style().*t.flag);
+        auto flag = t.flag;
+        connect(a, &QAction::toggled, this, [this, flag](bool on) {
+            m_viewport->style().*flag = on;
+            m_viewport->update();
+        });
+    }
+
+    QMenu *help = menuBar()->addMenu("&Help");
+    help->addAction("&Keyboard Shortcuts", this, [this] {
+        QMessageBox::information(this, "Keyboard shortcuts",
+                                 "Space: run / pause\nCtrl+T: one step\nCtrl+F: one display "
+                                 "frame\nCtrl+Shift+R: restart\nCtrl+R: reload the file\n"
+                                 "Ctrl+1/2/3: front, right, top view\nCtrl+0: frame the model\n"
+                                 "Left drag: orbit; right drag: pan; wheel: zoom");
+    });
+    help->addAction("&About GaitSym", this, [this] {
+        QMessageBox::about(
+            this, "About GaitSym",
+            QString("GaitSym %1\nQt %2\n%3")
+                .arg(QApplication::applicationVersion(), qVersion(), m_viewport->glDescription()));
+    });
+
+    QToolBar *bar = addToolBar("Simulation");
+    bar->setObjectName("SimulationToolbar");
+    bar->addAction(m_runAction);
+    bar->addAction("Step", this, [this] { stepSimulation(1); });
+    bar->addAction("Step Frame", this, &MainWindow::stepFrame);
+    bar->addAction("Restart", this, &MainWindow::restartSimulation);
+    bar->addSeparator();
+    bar->addAction("Front", this, &MainWindow::showFrontView);
+    bar->addAction("Right", this, &MainWindow::showRightView);
+    bar->addAction("Top", this, &MainWindow::showTopView);
+    bar->addWidget(new QLabel(" Follow: ", bar));
+    m_follow = new QComboBox(bar);
+    m_follow->addItem("(none)");
+    bar->addWidget(m_follow);
+    connect(m_follow, &QComboBox::currentTextChanged, this, &MainWindow::setFollowBody);
+}
+
+void MainWindow::openDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(
+        this, "Open a model", QFileInfo(m_file).absolutePath(), "GaitSym models (*.xml);;All (*)");
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+void MainWindow::openFile(const QString &path)
+{
+    m_pendingFile = QFileInfo(path).absoluteFilePath();
+    m_keepCamera = false;
+    statusBar()->showMessage("Loading " + path + "…");
+    QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection, Q_ARG(QString, m_pendingFile),
+                              Q_ARG(QString, QString()));
+}
+
+void MainWindow::reload()
+{
+    if (m_file.isEmpty())
+        return;
+    m_pendingFile = m_file;
+    m_keepCamera = true;
+    QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection, Q_ARG(QString, m_file),
+                              Q_ARG(QString, QString()));
+}
+
+void MainWindow::applyEditor()
+{
+    if (m_file.isEmpty())
+        return;
+    m_pendingFile = m_file;
+    m_keepCamera = true;
+    QMetaObject::invokeMethod(m_worker, "loadText", Qt::QueuedConnection,
+                              Q_ARG(QString, m_editor->toPlainText()), Q_ARG(QString, m_file),
+                              Q_ARG(QString, QString()));
+}
+
+bool MainWindow::saveEditor()
+{
+    if (m_file.isEmpty())
+        return false;
+    QSaveFile out(m_file);
+    m_watcher.removePath(m_file);
+    const bool ok = out.open(QIODevice::WriteOnly) &&
+                    out.write(m_editor->toPlainText().toUtf8()) >= 0 && out.commit();
+    m_watcher.addPath(m_file);
+    if (!ok)
+        QMessageBox::warning(this, "Save", "Cannot write " + m_file + ": " + out.errorString());
+    else
+        statusBar()->showMessage("Saved " + m_file, 3000);
+    return ok;
+}
+
+void MainWindow::runSimulation()
+{
+    QMetaObject::invokeMethod(m_worker, "run", Qt::QueuedConnection);
+}
+
+void MainWindow::pauseSimulation()
+{
+    QMetaObject::invokeMethod(m_worker, "pause", Qt::QueuedConnection);
+}
+
+void MainWindow::toggleRun()
+{
+    if (m_lastStatus.running)
+        pauseSimulation();
+    else
+        runSimulation();
+}
+
+void MainWindow::stepSimulation(long long steps)
+{
+    QMetaObject::invokeMethod(m_worker, "step", Qt::QueuedConnection, Q_ARG(long long, steps));
+}
+
+void MainWindow::stepFrame()
+{
+    stepSimulation(m_stride);
+}
+
+void MainWindow::restartSimulation()
+{
+    m_keepCamera = true;
+    QMetaObject::invokeMethod(m_worker, "restart", Qt::QueuedConnection);
+}
+
+void MainWindow::setFollowBody(const QString &bodyId)
+{
+    // The chosen body's X is followed, as GaitSym 2014 followed TrackBodyID; the target keeps
+    // its height and depth, and the body comes to the middle of the view.
+    render::Camera &c = m_viewport->camera();
+    const bool none = bodyId.isEmpty() || bodyId == "(none)";
+    c.tracking = none ? render::Tracking::None : render::Tracking::FollowX;
+    c.trackingOffset = 0;
+    QMetaObject::invokeMethod(m_worker, "setTrackBody", Qt::QueuedConnection,
+                              Q_ARG(QString, none ? QString() : bodyId));
+    m_viewport->update();
+}
+
+void MainWindow::showFrontView()
+{
+    render::setFrontView(m_viewport->camera());
+    m_viewport->update();
+}
+
+void MainWindow::showRightView()
+{
+    render::setRightView(m_viewport->camera());
+    m_viewport->update();
+}
+
+void MainWindow::showTopView()
+{
+    render::setTopView(m_viewport->camera());
+    m_viewport->update();
+}
+
+void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &items)
+{
+    const bool sameFile = info.fileName == m_file;
+    if (!m_file.isEmpty())
+        m_watcher.removePath(m_file);
+    m_file = QFileInfo(info.fileName).absoluteFilePath();
+    m_watcher.addPath(m_file);
+    m_info = info;
+    ++m_loadsCompleted;
+    addRecent(m_file);
+    setWindowTitle("GaitSym — " + QFileInfo(m_file).fileName());
+    showDiagnostics(items, QString("Loaded %1: %2 bodies, %3 warning(s)")
+                               .arg(m_file)
+                               .arg(info.bodies.size())
+                               .arg(items.size()));
+    if (!m_keepCamera || !sameFile)
+        loadEditorFromDisk();
+    {
+        const QSignalBlocker block(m_follow);
+        m_follow->clear();
+        m_follow->addItem("(none)");
+        m_follow->addItems(info.bodies);
+        m_follow->setCurrentText(info.trackBody.isEmpty() ? "(none)" : info.trackBody);
+    }
+    m_viewport->camera().tracking =
+        info.trackBody.isEmpty() ? render::Tracking::None : render::Tracking::FollowX;
+    statusBar()->showMessage("Loaded " + m_file, 3000);
+    m_banner->hide();
+    if (!m_keepCamera) {
+        m_lastStatus = RunStatus();
+        m_pendingFile.clear();
+        m_needsFraming = true;
+    }
+    m_keepCamera = false;
+    emit modelLoaded();
+}
+
+void MainWindow::onLoadFailed(const QString &file, const QList<DiagnosticItem> &items)
+{
+    ++m_loadsFailed;
+    showDiagnostics(items, QString("%1 could not be opened: %2 problem(s); the previous model "
+                                   "is still loaded")
+                               .arg(file)
+                               .arg(items.size()));
+    statusBar()->showMessage("Could not open " + file, 5000);
+    m_keepCamera = false;
+    emit modelFailed();
+}
+
+void MainWindow::showDiagnostics(const QList<DiagnosticItem> &items, const QString &headline)
+{
+    m_status->clear();
+    auto *head = new QListWidgetItem(headline, m_status);
+    QFont bold = head->font();
+    bold.setBold(true);
+    head->setFont(bold);
+    for (const DiagnosticItem &d : items) {
+        auto *item = new QListWidgetItem(d.text, m_status);
+        item->setData(Qt::UserRole, d.file);
+        item->setData(Qt::UserRole + 1, d.line);
+        item->setForeground(d.error ? QColor(170, 0, 0) : QColor(140, 90, 0));
+    }
+}
+
+void MainWindow::diagnosticActivated(QListWidgetItem *item)
+{
+    const int line = item->data(Qt::UserRole + 1).toInt();
+    const QString file = item->data(Qt::UserRole).toString();
+    if (line <= 0)
+        return;
+    if (QFileInfo(file).absoluteFilePath() != m_file && QFileInfo::exists(file)) {
+        // A diagnostic about another file (a failed open): show that file.
+        QFile f(file);
+        if (f.open(QIODevice::ReadOnly))
+            m_editor->setPlainText(QString::fromUtf8(f.read(64 << 20)));
+    }
+    const QTextBlock block = m_editor->document()->findBlockByNumber(line - 1);
+    QTextCursor cursor(block);
+    m_editor->setTextCursor(cursor);
+    m_editor->centerCursor();
+    m_editor->setFocus();
+}
+
+void MainWindow::onFrame(std::shared_ptr<const scene::Scene> scene, const RunStatus &status)
+{
+    m_lastStatus = status;
+    ++m_framesReceived;
+    m_viewport->setScene(std::move(scene));
+    if (m_needsFraming) {
+        m_viewport->frameScene();
+        m_needsFraming = false;
+    }
+    m_runAction->setText(status.running ? "&Pause" : "&Run");
+    QString text = QString("t = %1 s   steps %2   fitness %3   mechanical %4 J   metabolic %5 J")
+                       .arg(status.time, 0, 'f', 4)
+                       .arg(status.steps)
+                       .arg(status.fitness, 0, 'g', 6)
+                       .arg(status.mechanicalEnergy, 0, 'g', 5)
+                       .arg(status.metabolicEnergy, 0, 'g', 5);
+    if (status.ended)
+        text += "   ended: " + status.endReason;
+    m_readout->setText(text);
+    emit frameShown();
+}
+
+QStringList MainWindow::recentFiles() const
+{
+    return QSettings().value("RecentFiles").toStringList();
+}
+
+void MainWindow::addRecent(const QString &path)
+{
+    QStringList list = recentFiles();
+    list.removeAll(path);
+    list.prepend(path);
+    while (list.size() > kMaxRecent)
+        list.removeLast();
+    QSettings().setValue("RecentFiles", list);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    QStringList list = recentFiles();
+    // Files that have gone are pruned.
+    QStringList kept;
+    for (const QString &f : list)
+        if (QFileInfo::exists(f))
+            kept.push_back(f);
+    if (kept != list)
+        QSettings().setValue("RecentFiles", kept);
+    m_recentMenu->clear();
+    for (const QString &f : kept)
+        m_recentMenu->addAction(f, this, [this, f] { openFile(f); });
+    m_recentMenu->setEnabled(!kept.isEmpty());
+}
+
+void MainWindow::loadEditorFromDisk()
+{
+    QFile f(m_file);
+    if (f.open(QIODevice::ReadOnly))
+        m_editor->setPlainText(QString::fromUtf8(f.read(64 << 20)));
+}
+
+void MainWindow::fileChangedOnDisk(const QString &path)
+{
+    if (path != m_file)
+        return;
+    m_bannerText->setText(QFileInfo(path).fileName() +
+                          " has changed on disk. Reload it (your camera stays where it is)?");
+    m_banner->show();
+    // Editors that replace the file remove it from the watch list.
+    if (!m_watcher.files().contains(path) && QFileInfo::exists(path))
+        m_watcher.addPath(path);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.first().isLocalFile()) {
+        openFile(urls.first().toLocalFile());
+        event->acceptProposedAction();
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    QSettings settings;
+    settings.setValue("MainWindowGeometry", saveGeometry());
+    settings.setValue("MainWindowState", saveState());
+    QMainWindow::closeEvent(event);
+}
+
+} // namespace gaitsym::gui

@@ -1,0 +1,111 @@
+// MainWindow: gaitsym-gui's window: the viewport, the status window of diagnostics, the model
+// editor, the run controls and the menus. The simulation runs on a worker thread
+// (SimulationWorker); this window only sends it requests and draws what it sends back.
+#pragma once
+
+#include "SimulationWorker.h"
+#include "Viewport.h"
+
+#include <QFileSystemWatcher>
+#include <QMainWindow>
+#include <QThread>
+
+class QLabel;
+class QListWidget;
+class QListWidgetItem;
+class QMenu;
+class QPlainTextEdit;
+class QAction;
+class QComboBox;
+
+namespace gaitsym::gui {
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    // Opens a model file (read and built off the GUI thread). A failed open lists every
+    // diagnostic and keeps the previous model.
+    void openFile(const QString &path);
+    QString currentFile() const { return m_file; }
+    QStringList recentFiles() const;
+
+    // For tests and scripted use.
+    Viewport *viewport() const { return m_viewport; }
+    QListWidget *statusList() const { return m_status; }
+    QPlainTextEdit *editor() const { return m_editor; }
+    QWidget *reloadBanner() const { return m_banner; }
+    const RunStatus &lastStatus() const { return m_lastStatus; }
+    const ModelInfo &modelInfo() const { return m_info; }
+    long long framesReceived() const { return m_framesReceived; }
+    int loadsCompleted() const { return m_loadsCompleted; }
+    int loadsFailed() const { return m_loadsFailed; }
+    QThread *workerThread() { return &m_thread; }
+
+public slots:
+    void runSimulation();
+    void pauseSimulation();
+    void toggleRun();
+    void stepSimulation(long long steps = 1);
+    void stepFrame();
+    void restartSimulation();
+    void reload();
+    // Re-reads the edited text into the simulation, keeping the camera.
+    void applyEditor();
+    // Writes the edited text to the model file (temporary file, then renamed).
+    bool saveEditor();
+    void setFollowBody(const QString &bodyId);
+    void showFrontView();
+    void showRightView();
+    void showTopView();
+
+signals:
+    void modelLoaded();
+    void modelFailed();
+    void frameShown();
+
+protected:
+    void dragEnterEvent(QDragEnterEvent *event) override;
+    void dropEvent(QDropEvent *event) override;
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void buildMenus();
+    void buildDocks();
+    void onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &items);
+    void onLoadFailed(const QString &file, const QList<DiagnosticItem> &items);
+    void onFrame(std::shared_ptr<const scene::Scene> scene, const RunStatus &status);
+    void showDiagnostics(const QList<DiagnosticItem> &items, const QString &headline);
+    void diagnosticActivated(QListWidgetItem *item);
+    void addRecent(const QString &path);
+    void updateRecentMenu();
+    void loadEditorFromDisk();
+    void fileChangedOnDisk(const QString &path);
+    void openDialog();
+
+    QThread m_thread;
+    SimulationWorker *m_worker = nullptr;
+    Viewport *m_viewport = nullptr;
+    QListWidget *m_status = nullptr;
+    QPlainTextEdit *m_editor = nullptr;
+    QWidget *m_banner = nullptr;
+    QLabel *m_bannerText = nullptr;
+    QLabel *m_readout = nullptr;
+    QComboBox *m_follow = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QAction *m_runAction = nullptr;
+    QFileSystemWatcher m_watcher;
+    QString m_file;
+    QString m_pendingFile;
+    bool m_keepCamera = false;
+    bool m_needsFraming = false;
+    ModelInfo m_info;
+    RunStatus m_lastStatus;
+    long long m_framesReceived = 0;
+    int m_loadsCompleted = 0, m_loadsFailed = 0;
+    int m_stride = 100;
+};
+
+} // namespace gaitsym::gui

@@ -1,0 +1,273 @@
+// SimulationWorker: loading, stepping and snapshots off the GUI thread.
+#include "SimulationWorker.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+
+namespace gaitsym::gui {
+
+QList<DiagnosticItem> toItems(const DiagnosticList &list)
+{
+    QList<DiagnosticItem> items;
+    for (const Diagnostic &d : list.items()) {
+        DiagnosticItem item;
+        item.text = QString::fromStdString(d.format());
+        item.file = QString::fromStdString(d.location.file);
+        item.line = d.location.line;
+        item.error = d.severity == Severity::Error;
+        items.push_back(item);
+    }
+    return items;
+}
+
+SimulationWorker::SimulationWorker(QObject *parent) : QObject(parent)
+{
+    m_timer = new QTimer(this);
+    m_timer->setInterval(0);
+    connect(m_timer, &QTimer::timeout, this, &SimulationWorker::tick);
+}
+
+SimulationWorker::~SimulationWorker() = default;
+
+void SimulationWorker::load(const QString &path, const QString &graphicsRoot)
+{
+    m_timer->stop();
+    const QFileInfo info(path);
+    QList<DiagnosticItem> items;
+    if (info.isDir()) {
+        items.push_back({path + ": error: this is a folder, not a model file", path, 0, true});
+        emit loadFailed(path, items);
+        return;
+    }
+    ModelDescription d = parseModelFile(path.toStdString(), ParseOptions());
+    if (!build(std::move(d), graphicsRoot, items))
+        emit loadFailed(path, items);
+}
+
+void SimulationWorker::loadText(const QString &text, const QString &fileName,
+                                const QString &graphicsRoot)
+{
+    m_timer->stop();
+    QList<DiagnosticItem> items;
+    ModelDescription d = parseModelText(text.toStdString(), fileName.toStdString(), ParseOptions());
+    if (!build(std::move(d), graphicsRoot, items))
+        emit loadFailed(fileName, items);
+}
+
+bool SimulationWorker::build(ModelDescription description, const QString &graphicsRoot,
+                             QList<DiagnosticItem> &items)
+{
+    items = toItems(description.diagnostics);
+    if (description.diagnostics.hasErrors())
+        return false;
+    std::unique_ptr<Simulation> sim;
+    SimulationOptions options;
+    if (m_timeLimitOverride > 0)
+        options.simulationTimeLimit = m_timeLimitOverride;
+    options.outputDirectory = m_dumpFolder.toStdString();
+    try {
+        sim = std::make_unique<Simulation>(description, options);
+    } catch (const ModelError &e) {
+        items += toItems(e.diagnostics());
+        return false;
+    } catch (const std::exception &e) {
+        items.push_back({QString("error: the model could not be built: ") + e.what(),
+                         QString::fromStdString(description.fileName), 0, true});
+        return false;
+    }
+    for (const QString &id : m_dumpIds) {
+        std::string error;
+        sim->enableDump(id.toStdString(), &error);
+        if (!error.empty())
+            items.push_back({QString::fromStdString("warning: " + error), QString(), 0, false});
+    }
+    SceneBuilderOptions sceneOptions;
+    sceneOptions.graphicsRoot = graphicsRoot.toStdString();
+    auto builder = std::make_unique<SceneBuilder>(*sim, sceneOptions, &m_meshes);
+    items += toItems(builder->diagnostics());
+
+    m_builder.reset();
+    m_sim = std::move(sim);
+    m_builder = std::move(builder);
+    m_description = std::move(description);
+    m_graphicsRoot = graphicsRoot;
+    m_ended = false;
+    m_endReason.clear();
+    m_stepsToGo = 0;
+
+    ModelInfo info;
+    info.fileName = QString::fromStdString(m_description.fileName);
+    for (const auto &b : m_sim->bodies())
+        info.bodies.push_back(QString::fromStdString(b->id()));
+    auto addIds = [&](const auto &list) {
+        for (const auto &e : list)
+            if (!info.dumpable.contains(QString::fromStdString(e->id())))
+                info.dumpable.push_back(QString::fromStdString(e->id()));
+    };
+    addIds(m_sim->bodies());
+    addIds(m_sim->joints());
+    addIds(m_sim->geoms());
+    addIds(m_sim->muscles());
+    addIds(m_sim->drivers());
+    addIds(m_sim->dataTargets());
+    addIds(m_sim->reporters());
+    info.trackBody = QString::fromStdString(m_description.trackBodyID);
+    info.stepSize = m_sim->stepSize();
+    info.timeLimit = m_sim->timeLimit();
+    emit loaded(info, items);
+    publish();
+    return true;
+}
+
+void SimulationWorker::run()
+{
+    if (!m_sim || m_ended)
+        return;
+    m_stepsToGo = 0;
+    m_timer->start();
+    publish();
+}
+
+void SimulationWorker::pause()
+{
+    m_timer->stop();
+    m_stepsToGo = 0;
+    publish();
+}
+
+void SimulationWorker::step(long long n)
+{
+    if (!m_sim || m_ended || n <= 0)
+        return;
+    m_stepsToGo = n;
+    m_timer->start();
+}
+
+void SimulationWorker::restart()
+{
+    if (!m_sim)
+        return;
+    const bool running = m_timer->isActive() && m_stepsToGo == 0;
+    m_timer->stop();
+    QList<DiagnosticItem> items;
+    ModelDescription copy = m_description;
+    if (!build(std::move(copy), m_graphicsRoot, items))
+        emit loadFailed(QString::fromStdString(m_description.fileName), items);
+    else if (running)
+        run();
+}
+
+void SimulationWorker::setStride(int stride)
+{
+    m_stride = std::max(1, stride);
+}
+void SimulationWorker::setRealTime(bool realTime)
+{
+    m_realTime = realTime;
+}
+void SimulationWorker::setTimeLimitOverride(double seconds)
+{
+    m_timeLimitOverride = seconds;
+}
+
+void SimulationWorker::setDumps(const QStringList &ids, const QString &folder)
+{
+    m_dumpIds = ids;
+    m_dumpFolder = folder;
+}
+
+void SimulationWorker::setTrackBody(const QString &bodyId)
+{
+    m_trackBody = bodyId;
+    publish();
+}
+
+void SimulationWorker::refresh()
+{
+    publish();
+}
+
+bool SimulationWorker::stepOnce()
+{
+    if (m_sim->shouldQuit()) {
+        m_ended = true;
+        m_endReason = QString::fromStdString(m_sim->endReason());
+        return false;
+    }
+    m_sim->step();
+    if (m_sim->testForCatastrophe()) {
+        m_ended = true;
+        m_endReason = QString::fromStdString(m_sim->endReason());
+        return false;
+    }
+    return true;
+}
+
+void SimulationWorker::tick()
+{
+    if (!m_sim) {
+        m_timer->stop();
+        return;
+    }
+    QElapsedTimer wall;
+    wall.start();
+    bool more = true;
+    if (m_stepsToGo > 0) {
+        // Fixed counts: as many as fit in a display frame, then show the state.
+        while (m_stepsToGo > 0 && more && wall.elapsed() < 16) {
+            more = stepOnce();
+            --m_stepsToGo;
+        }
+        if (m_stepsToGo == 0 || !more)
+            m_timer->stop();
+    } else if (m_realTime) {
+        // Simulated time keeps pace with the clock: one display frame's worth of steps.
+        const long long steps = std::max<long long>(1, (long long)(1.0 / 60 / m_sim->stepSize()));
+        for (long long i = 0; i < steps && more; ++i)
+            more = stepOnce();
+        if (more)
+            m_timer->setInterval(16);
+    } else {
+        m_timer->setInterval(0);
+        while (more && wall.elapsed() < 16)
+            for (int i = 0; i < m_stride && more; ++i)
+                more = stepOnce();
+    }
+    if (!more)
+        m_timer->stop();
+    publish();
+}
+
+RunStatus SimulationWorker::status() const
+{
+    RunStatus s;
+    if (!m_sim)
+        return s;
+    s.time = m_sim->time();
+    s.steps = m_sim->stepCount();
+    s.fitness = m_sim->fitness();
+    s.mechanicalEnergy = m_sim->mechanicalEnergy();
+    s.metabolicEnergy = m_sim->metabolicEnergy();
+    s.running = m_timer->isActive();
+    s.ended = m_ended;
+    s.endReason = m_endReason;
+    return s;
+}
+
+void SimulationWorker::publish()
+{
+    if (!m_sim || !m_builder)
+        return;
+    auto scene = std::make_shared<scene::Scene>(m_builder->build());
+    if (!m_trackBody.isEmpty()) {
+        const Body *body = m_sim->findBody(m_trackBody.toStdString());
+        scene->trackBodyId = m_trackBody.toStdString();
+        scene->trackBodyPosition.reset();
+        if (body)
+            scene->trackBodyPosition = body->position();
+    }
+    emit frame(std::shared_ptr<const scene::Scene>(std::move(scene)), status());
+}
+
+} // namespace gaitsym::gui

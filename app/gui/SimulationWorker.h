@@ -1,0 +1,115 @@
+// SimulationWorker: the simulation of the desktop application, living on its own thread.
+// Files are read and built there too, so the window stays responsive; the window asks for
+// work with queued calls and receives Scene snapshots and status to draw.
+#pragma once
+
+#include "scene/SceneBuilder.h"
+#include "sim/Simulation.h"
+
+#include <QObject>
+#include <QStringList>
+#include <QTimer>
+
+#include <memory>
+
+namespace gaitsym::gui {
+
+// One diagnostic as the status window lists it.
+struct DiagnosticItem {
+    QString text; // file:line:column: severity: message
+    QString file;
+    int line = 0;
+    bool error = false;
+};
+
+struct RunStatus {
+    double time = 0;
+    long long steps = 0;
+    double fitness = 0;
+    double mechanicalEnergy = 0, metabolicEnergy = 0;
+    bool running = false;
+    bool ended = false;
+    QString endReason;
+};
+
+// What a successful load tells the window.
+struct ModelInfo {
+    QString fileName;
+    QStringList bodies;   // IDs, alphabetical
+    QStringList dumpable; // element IDs that -on accepts
+    QString trackBody;    // INTERFACE TrackBodyID
+    double stepSize = 0, timeLimit = 0;
+};
+
+class SimulationWorker : public QObject {
+    Q_OBJECT
+public:
+    explicit SimulationWorker(QObject *parent = nullptr);
+    ~SimulationWorker() override;
+
+public slots:
+    // Reads and builds a model file, or text with the name it has on disk. On success the
+    // new model replaces the old one and `loaded` is emitted; otherwise `loadFailed`, and the
+    // previous model stays.
+    void load(const QString &path, const QString &graphicsRoot);
+    void loadText(const QString &text, const QString &fileName, const QString &graphicsRoot);
+    void run();
+    void pause();
+    // Exactly n integration steps (then paused).
+    void step(long long n);
+    // Rebuilds the model as it was loaded: t = 0.
+    void restart();
+    // A snapshot is sent every `stride` steps while running (at most about 60 a second).
+    void setStride(int stride);
+    void setRealTime(bool realTime);
+    // > 0 replaces GLOBAL TimeLimit for the next runs.
+    void setTimeLimitOverride(double seconds);
+    // Dump files for these element IDs, written into the folder, from the next restart.
+    void setDumps(const QStringList &ids, const QString &folder);
+    // The body the camera follows (empty: INTERFACE TrackBodyID).
+    void setTrackBody(const QString &bodyId);
+    // Sends the current snapshot again.
+    void refresh();
+
+signals:
+    void loaded(const gaitsym::gui::ModelInfo &info,
+                const QList<gaitsym::gui::DiagnosticItem> &diagnostics);
+    void loadFailed(const QString &fileName,
+                    const QList<gaitsym::gui::DiagnosticItem> &diagnostics);
+    void frame(std::shared_ptr<const gaitsym::scene::Scene> scene,
+               const gaitsym::gui::RunStatus &status);
+    void message(const QString &text);
+
+private:
+    bool build(ModelDescription description, const QString &graphicsRoot,
+               QList<DiagnosticItem> &diagnostics);
+    void tick();
+    void publish();
+    RunStatus status() const;
+    bool stepOnce();
+
+    ModelDescription m_description;
+    QString m_graphicsRoot;
+    std::unique_ptr<Simulation> m_sim;
+    MeshCache m_meshes;
+    std::unique_ptr<SceneBuilder> m_builder;
+    QTimer *m_timer = nullptr;
+    long long m_stepsToGo = 0; // > 0: stepping a fixed number
+    int m_stride = 10;
+    bool m_realTime = false;
+    double m_timeLimitOverride = 0;
+    QStringList m_dumpIds;
+    QString m_dumpFolder;
+    bool m_ended = false;
+    QString m_endReason;
+    QString m_trackBody;
+};
+
+QList<DiagnosticItem> toItems(const DiagnosticList &list);
+
+} // namespace gaitsym::gui
+
+Q_DECLARE_METATYPE(gaitsym::gui::DiagnosticItem)
+Q_DECLARE_METATYPE(gaitsym::gui::RunStatus)
+Q_DECLARE_METATYPE(gaitsym::gui::ModelInfo)
+Q_DECLARE_METATYPE(std::shared_ptr<const gaitsym::scene::Scene>)

@@ -1,0 +1,152 @@
+// Viewport: QOpenGLWidget around the renderer.
+#include "Viewport.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace gaitsym::gui {
+
+namespace {
+
+void *resolve(const char *name, void *context)
+{
+    return reinterpret_cast<void *>(static_cast<QOpenGLContext *>(context)->getProcAddress(name));
+}
+
+} // namespace
+
+Viewport::Viewport(QWidget *parent) : QOpenGLWidget(parent)
+{
+    setMinimumSize(320, 240);
+    setFocusPolicy(Qt::StrongFocus);
+    m_camera.fieldOfViewDegrees = 30;
+    m_camera.distance = 5;
+    m_camera.nearClip = 0.05;
+    m_camera.farClip = 500;
+    m_camera.tracking = render::Tracking::FollowX;
+    m_camera.elevationDegrees = 10;
+}
+
+Viewport::~Viewport()
+{
+    cleanup();
+}
+
+void Viewport::cleanup()
+{
+    if (!m_renderer.initialised() || !context())
+        return;
+    makeCurrent();
+    m_renderer.release();
+    doneCurrent();
+}
+
+void Viewport::initializeGL()
+{
+    std::string error;
+    if (!m_renderer.initialise(resolve, context(), error))
+        m_error = QString::fromStdString(error);
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanup);
+}
+
+QString Viewport::glDescription() const
+{
+    return QString::fromStdString(m_renderer.description());
+}
+
+void Viewport::setScene(std::shared_ptr<const scene::Scene> scene)
+{
+    m_scene = std::move(scene);
+    update();
+}
+
+void Viewport::setCamera(const render::Camera &camera)
+{
+    m_camera = camera;
+    emit cameraChanged();
+    update();
+}
+
+render::Camera Viewport::drawnCamera() const
+{
+    return m_scene ? m_camera.tracked(*m_scene) : m_camera;
+}
+
+void Viewport::frameScene()
+{
+    if (!m_scene || m_scene->bodies.empty())
+        return;
+    Eigen::AlignedBox3d box;
+    for (const auto &b : m_scene->bodies) {
+        const double r = b.mesh ? b.mesh->bounds.sizes().norm() / 2 : b.placeholderSize.norm() / 2;
+        box.extend(b.pose.position - Eigen::Vector3d::Constant(r));
+        box.extend(b.pose.position + Eigen::Vector3d::Constant(r));
+    }
+    m_camera.target = box.center();
+    const double extent = std::max(box.sizes().maxCoeff(), 0.1);
+    m_camera.distance = extent / 0.6 / (2 * std::tan(m_camera.fieldOfViewDegrees * M_PI / 360.0));
+    m_camera.nearClip = m_camera.distance / 100;
+    m_camera.farClip = m_camera.distance * 100;
+    if (m_scene->trackBodyPosition)
+        m_camera.trackingOffset = m_camera.target.x() - m_scene->trackBodyPosition->x();
+    m_camera.yUp = m_scene->yUp;
+    emit cameraChanged();
+    update();
+}
+
+void Viewport::paintGL()
+{
+    const qreal ratio = devicePixelRatioF();
+    const int w = int(std::lround(width() * ratio)), h = int(std::lround(height() * ratio));
+    if (!m_renderer.initialised())
+        return; // glError() says why; the window reports it
+    static const scene::Scene empty;
+    const scene::Scene &s = m_scene ? *m_scene : empty;
+    m_renderer.draw(s, m_camera.tracked(s), m_style, w, h);
+    ++m_framesDrawn;
+}
+
+void Viewport::mousePressEvent(QMouseEvent *event)
+{
+    m_lastMouse = event->position().toPoint();
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent *event)
+{
+    const QPoint p = event->position().toPoint();
+    const QPoint d = p - m_lastMouse;
+    m_lastMouse = p;
+    if (event->buttons() & Qt::LeftButton) {
+        m_camera.azimuthDegrees -= 0.4 * d.x();
+        m_camera.elevationDegrees =
+            std::clamp(m_camera.elevationDegrees + 0.4 * d.y(), -90.0, 90.0);
+    } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+        // The target follows the mouse in the plane through it facing the camera.
+        const double perPixel = 2 * m_camera.distance *
+                                std::tan(m_camera.fieldOfViewDegrees * M_PI / 360.0) /
+                                std::max(1, height());
+        const Eigen::Vector3d forward = (m_camera.target - m_camera.eye()).normalized();
+        const Eigen::Vector3d right = forward.cross(m_camera.up()).normalized();
+        const Eigen::Vector3d shift = perPixel * (-d.x() * right + d.y() * m_camera.up());
+        m_camera.target += shift;
+    } else {
+        return;
+    }
+    emit cameraChanged();
+    update();
+}
+
+void Viewport::wheelEvent(QWheelEvent *event)
+{
+    const double steps = event->angleDelta().y() / 120.0;
+    m_camera.distance = std::clamp(m_camera.distance * std::pow(0.9, steps), 1e-3, 1e5);
+    m_camera.nearClip = m_camera.distance / 100;
+    m_camera.farClip = m_camera.distance * 100;
+    emit cameraChanged();
+    update();
+}
+
+} // namespace gaitsym::gui

@@ -1,0 +1,85 @@
+// gaitsym-gui: the desktop application. `gaitsym-gui [FILE]` opens FILE (the bundled example
+// when none is given). For scripts and tests: --run-steps N, --screenshot FILE.png (after
+// the steps) and --quit.
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <cstdio>
+
+int main(int argc, char **argv)
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(4);
+    QSurfaceFormat::setDefaultFormat(format);
+
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("GaitSym");
+    QApplication::setApplicationName("gaitsym-gui");
+    QApplication::setApplicationVersion(GAITSYM_VERSION);
+    qRegisterMetaType<gaitsym::gui::DiagnosticItem>();
+    qRegisterMetaType<gaitsym::gui::RunStatus>();
+    qRegisterMetaType<gaitsym::gui::ModelInfo>();
+    qRegisterMetaType<std::shared_ptr<const gaitsym::scene::Scene>>();
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("GaitSym: build, run and watch gait models");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument("file", "the model to open (default: the bundled example)");
+    QCommandLineOption runSteps("run-steps", "run N steps after opening", "N");
+    QCommandLineOption screenshot("screenshot", "after the steps, save the window as PNG", "FILE");
+    QCommandLineOption quit("quit", "quit when the steps and the screenshot are done");
+    parser.addOptions({runSteps, screenshot, quit});
+    parser.process(app);
+
+    QString file = parser.positionalArguments().value(0);
+    if (file.isEmpty())
+        file = GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
+    const long long steps = parser.value(runSteps).toLongLong();
+    const QString shot = parser.value(screenshot);
+    const bool quitAfter = parser.isSet(quit);
+
+    gaitsym::gui::MainWindow window;
+    window.show();
+    int status = 0;
+    auto finish = [&] {
+        if (!shot.isEmpty()) {
+            QApplication::processEvents();
+            if (!window.grab().save(shot, "PNG")) {
+                std::fprintf(stderr, "gaitsym-gui: cannot write the screenshot %s\n",
+                             qPrintable(shot));
+                status = 1;
+            }
+        }
+        if (quitAfter)
+            QApplication::exit(status);
+    };
+    QObject::connect(&window, &gaitsym::gui::MainWindow::modelLoaded, &window, [&] {
+        if (steps > 0)
+            window.stepSimulation(steps);
+        else
+            QTimer::singleShot(200, &window, finish);
+    });
+    QObject::connect(&window, &gaitsym::gui::MainWindow::modelFailed, &window, [&] {
+        status = 1;
+        if (quitAfter)
+            QTimer::singleShot(0, &window, finish);
+    });
+    QObject::connect(&window, &gaitsym::gui::MainWindow::frameShown, &window, [&] {
+        static bool done = false;
+        if (steps > 0 && !done && window.lastStatus().steps >= steps) {
+            done = true;
+            QTimer::singleShot(200, &window, finish);
+        }
+    });
+    window.openFile(file);
+    const int code = app.exec();
+    return code != 0 ? code : status;
+}
