@@ -5,5 +5,6 @@ set(GAITSYM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
 add_subdirectory(simcore)
 add_subdirectory(cli)
 add_subdirectory(renderer)
+add_subdirectory(gui)
 add_subdirectory(bench)
 add_subdirectory(fuzz)

@@ -1,0 +1,372 @@
+// gaitsym-gui's window driven through its real widgets under Xvfb: opening, running, stepping,
+// restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
+// body, and the viewport's picture against the offscreen renderer's.
+#include "MainWindow.h"
+#include "OffscreenRenderer.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QListWidget>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBlock>
+#include <QTimer>
+
+using namespace gaitsym;
+using namespace gaitsym::gui;
+
+namespace {
+
+const QString kExample = GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
+
+long long differingPixels(const QImage &a, const QImage &b, int threshold = 24)
+{
+    if (a.size() != b.size())
+        return a.width() * a.height();
+    long long n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            if (std::abs(qRed(p) - qRed(q)) > threshold ||
+                std::abs(qGreen(p) - qGreen(q)) > threshold ||
+                std::abs(qBlue(p) - qBlue(q)) > threshold)
+                ++n;
+        }
+    return n;
+}
+
+QString copyOf(const QTemporaryDir &dir, const QString &source, const QString &name)
+{
+    const QString path = dir.filePath(name);
+    QFile::remove(path);
+    QFile::copy(source, path);
+    QFile(path).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return path;
+}
+
+} // namespace
+
+class TestGui : public QObject {
+    Q_OBJECT
+
+    std::unique_ptr<MainWindow> m_window;
+
+    bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
+    {
+        const int loads = w.loadsCompleted(), fails = w.loadsFailed();
+        w.openFile(path);
+        const bool done = QTest::qWaitFor(
+            [&] { return w.loadsCompleted() > loads || w.loadsFailed() > fails; }, 30000);
+        return done && (w.loadsCompleted() > loads) == expectSuccess;
+    }
+
+    bool waitForSteps(MainWindow &w, long long steps)
+    {
+        return QTest::qWaitFor(
+            [&] { return w.lastStatus().steps == steps && !w.lastStatus().running; }, 60000);
+    }
+
+private slots:
+    void initTestCase()
+    {
+        m_window = std::make_unique<MainWindow>();
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QVERIFY(openAndWait(*m_window, kExample));
+        QVERIFY2(m_window->viewport()->glError().isEmpty(),
+                 qPrintable(m_window->viewport()->glError()));
+    }
+
+    void cleanupTestCase() { m_window.reset(); }
+
+    // Open the example, run 1000 steps: the time is 1000 h.
+    void runThousandSteps()
+    {
+        MainWindow &w = *m_window;
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
+        w.stepSimulation(1000);
+        QVERIFY(waitForSteps(w, 1000));
+        QVERIFY(std::abs(w.lastStatus().time - 1000 * 1e-4) < 1e-9);
+        QVERIFY(w.viewport()->framesDrawn() > 0);
+    }
+
+    // Run, pause, one step: exactly one more step.
+    void pauseThenStepOnce()
+    {
+        MainWindow &w = *m_window;
+        w.runSimulation();
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().running; }, 10000));
+        QTest::qWait(100);
+        w.pauseSimulation();
+        QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 10000));
+        const long long before = w.lastStatus().steps;
+        QVERIFY(before > 1000);
+        w.stepSimulation(1);
+        QVERIFY(waitForSteps(w, before + 1));
+        QTest::qWait(200);
+        QCOMPARE(w.lastStatus().steps, before + 1);
+    }
+
+    void restartReturnsToZero()
+    {
+        MainWindow &w = *m_window;
+        QVERIFY(w.lastStatus().steps > 0);
+        w.restartSimulation();
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().steps == 0; }, 10000));
+        QCOMPARE(w.lastStatus().time, 0.0);
+    }
+
+    // A malformed file: its diagnostics, with line numbers, in the status window, and the
+    // previous model still shown and running.
+    void malformedFileKeepsThePreviousModel()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        QFile bad(dir.filePath("bad.xml"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("<?xml version=\"1.0\"?>\n<GAITSYMODE>\n<BODY ID=\"B\" Mass=\"x\"/>\n"
+                  "</GAITSYMODE>\n");
+        bad.close();
+        QVERIFY(openAndWait(w, bad.fileName(), false));
+        bool located = false;
+        for (int i = 0; i < w.statusList()->count(); ++i)
+            located |= w.statusList()->item(i)->text().contains("bad.xml:3:");
+        QVERIFY(located);
+        QCOMPARE(w.currentFile(), QFileInfo(kExample).absoluteFilePath());
+        QVERIFY(w.viewport()->currentScene());
+        QCOMPARE(w.viewport()->currentScene()->bodies.size(), size_t(5));
+        w.stepSimulation(10);
+        QVERIFY(waitForSteps(w, 10));
+        // A missing file and a folder are said to be so.
+        QVERIFY(openAndWait(w, dir.filePath("nothere.xml"), false));
+        QVERIFY(w.statusList()->item(1)->text().contains("does not exist"));
+        QVERIFY(openAndWait(w, dir.path(), false));
+        QVERIFY(w.statusList()->item(1)->text().contains("folder"));
+    }
+
+    // Loading happens on the simulation thread, and the GUI thread handles its events while a
+    // slow model (the chimpanzee: a long file and 13 meshes) loads.
+    void loadingIsOffTheGuiThread()
+    {
+        MainWindow &w = *m_window;
+        QVERIFY(w.workerThread() != QThread::currentThread());
+        QVERIFY(w.workerThread()->isRunning());
+        const QString chimp = GAITSYM_SHARED_DIR "/models/chimpanzee/model.xml";
+        if (!QFile::exists(chimp))
+            QSKIP("the chimpanzee model is not there");
+        const int loads = w.loadsCompleted();
+        bool timerFired = false, loadedFirst = false;
+        QTimer::singleShot(0, this, [&] {
+            timerFired = true;
+            loadedFirst = w.loadsCompleted() > loads;
+        });
+        w.openFile(chimp);
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 60000));
+        QVERIFY(timerFired);
+        QVERIFY(!loadedFirst);
+        QCOMPARE(w.modelInfo().bodies.size(), 13);
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    void openRecentListsTheLastFiles()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        const QString a = copyOf(dir, kExample, "a.xml"), b = copyOf(dir, kExample, "b.xml");
+        QVERIFY(openAndWait(w, a));
+        QVERIFY(openAndWait(w, b));
+        const QStringList recent = w.recentFiles();
+        QVERIFY(recent.size() >= 2);
+        QCOMPARE(recent[0], QFileInfo(b).absoluteFilePath());
+        QCOMPARE(recent[1], QFileInfo(a).absoluteFilePath());
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    // Edit a value, Apply: the model changes and the camera stays; a diagnostic click puts
+    // the cursor on its line.
+    void editorApplyAndDiagnosticClick()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        QVERIFY(openAndWait(w, copyOf(dir, kExample, "edit.xml")));
+        w.viewport()->camera().azimuthDegrees = 33;
+        QString text = w.editor()->toPlainText();
+        QVERIFY(text.contains("TimeLimit=\"3\""));
+        text.replace("TimeLimit=\"3\"", "TimeLimit=\"0.5\"");
+        w.editor()->setPlainText(text);
+        const int loads = w.loadsCompleted();
+        w.applyEditor();
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
+        QCOMPARE(w.modelInfo().timeLimit, 0.5);
+        QCOMPARE(w.viewport()->camera().azimuthDegrees, 33.0);
+
+        // Break GLOBAL's step size and apply: the error names its line; clicking it moves the
+        // cursor there.
+        QStringList lines = w.editor()->toPlainText().split('\n');
+        const qsizetype line = lines.indexOf(QRegularExpression(".*IntegrationStepSize=.*"));
+        QVERIFY(line > 0);
+        lines[line].replace("IntegrationStepSize=\"1e-4\"", "IntegrationStepSize=\"1e-4x\"");
+        w.editor()->setPlainText(lines.join('\n'));
+        const int fails = w.loadsFailed();
+        w.applyEditor();
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsFailed() > fails; }, 20000));
+        QListWidgetItem *error = nullptr;
+        for (int i = 0; i < w.statusList()->count(); ++i)
+            if (w.statusList()->item(i)->text().contains(QString("edit.xml:%1:").arg(line + 1)))
+                error = w.statusList()->item(i);
+        QVERIFY(error);
+        w.editor()->moveCursor(QTextCursor::Start);
+        const QRect rect = w.statusList()->visualItemRect(error);
+        QTest::mouseClick(w.statusList()->viewport(), Qt::LeftButton, {}, rect.center());
+        QCOMPARE(w.editor()->textCursor().blockNumber(), int(line));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    // Saving writes the file; a change on disk from another program offers a reload.
+    void saveAndFileWatcher()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        const QString path = copyOf(dir, kExample, "watched.xml");
+        QVERIFY(openAndWait(w, path));
+        w.editor()->setPlainText(w.editor()->toPlainText() + "<!-- saved -->\n");
+        QVERIFY(w.saveEditor());
+        QFile saved(path);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QVERIFY(saved.readAll().endsWith("<!-- saved -->\n"));
+        saved.close();
+        QTest::qWait(300);
+        QVERIFY(!w.reloadBanner()->isVisible());
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::Append));
+            f.write("<!-- changed elsewhere -->\n");
+        }
+        QVERIFY(QTest::qWaitFor([&] { return w.reloadBanner()->isVisible(); }, 5000));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    void dragAndDropOpens()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        const QString path = copyOf(dir, kExample, "dropped.xml");
+        QMimeData data;
+        data.setUrls({QUrl::fromLocalFile(path)});
+        const int loads = w.loadsCompleted();
+        QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &data, Qt::LeftButton, {});
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &data, Qt::LeftButton, {});
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
+        QCOMPARE(w.currentFile(), QFileInfo(path).absoluteFilePath());
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    void reloadKeepsTheCamera()
+    {
+        MainWindow &w = *m_window;
+        w.viewport()->camera().azimuthDegrees = 47;
+        w.viewport()->camera().distance = 3.25;
+        const int loads = w.loadsCompleted();
+        w.reload();
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
+        QTest::qWait(100);
+        QCOMPARE(w.viewport()->camera().azimuthDegrees, 47.0);
+        QCOMPARE(w.viewport()->camera().distance, 3.25);
+    }
+
+    // Front, right and top put the eye on +X, −Y and +Z of the target.
+    void viewsPutTheCameraWhereTheySay()
+    {
+        MainWindow &w = *m_window;
+        render::Camera &c = w.viewport()->camera();
+        w.showFrontView();
+        Eigen::Vector3d d = (c.eye() - c.target).normalized();
+        QVERIFY((d - Eigen::Vector3d::UnitX()).norm() < 1e-9);
+        w.showRightView();
+        d = (c.eye() - c.target).normalized();
+        QVERIFY((d + Eigen::Vector3d::UnitY()).norm() < 1e-9);
+        w.showTopView();
+        d = (c.eye() - c.target).normalized();
+        QVERIFY((d - Eigen::Vector3d::UnitZ()).norm() < 1e-9);
+        w.showRightView();
+    }
+
+    // Following a body: the drawn camera's target X is the body's X.
+    void followABody()
+    {
+        MainWindow &w = *m_window;
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
+        w.setFollowBody("LeftShank");
+        w.stepSimulation(2000);
+        QVERIFY(waitForSteps(w, 2000));
+        QTest::qWait(100);
+        const auto scene = w.viewport()->currentScene();
+        QVERIFY(scene && scene->trackBodyPosition);
+        const scene::Body *shank = nullptr;
+        for (const auto &b : scene->bodies)
+            if (b.id == "LeftShank")
+                shank = &b;
+        QVERIFY(shank);
+        QVERIFY(std::abs(w.viewport()->drawnCamera().target.x() - shank->pose.position.x()) <
+                1e-12);
+        w.setFollowBody("Pelvis");
+    }
+
+    // The viewport's picture equals the offscreen renderer's of the same scene and camera.
+    void viewportMatchesOffscreen()
+    {
+        MainWindow &w = *m_window;
+        w.stepSimulation(500);
+        QTest::qWait(300);
+        Viewport *v = w.viewport();
+        const QImage onScreen = v->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
+        std::string error;
+        auto offscreen = render::OffscreenRenderer::create(error);
+        QVERIFY2(offscreen, error.c_str());
+        const QImage drawn = offscreen->render(*v->currentScene(), v->drawnCamera(), v->style(),
+                                               onScreen.width(), onScreen.height(), &error);
+        QVERIFY2(!drawn.isNull(), error.c_str());
+        const long long differing = differingPixels(onScreen, drawn);
+        QVERIFY2(differing <= onScreen.width() * onScreen.height() / 500,
+                 qPrintable(QString("%1 of %2 pixels differ")
+                                .arg(differing)
+                                .arg(onScreen.width() * onScreen.height())));
+    }
+};
+
+int main(int argc, char **argv)
+{
+    // Settings of this run only.
+    QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    QStandardPaths::setTestModeEnabled(true);
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(4);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("GaitSymTest");
+    QApplication::setApplicationName("tst_gui");
+    qRegisterMetaType<DiagnosticItem>();
+    qRegisterMetaType<RunStatus>();
+    qRegisterMetaType<ModelInfo>();
+    qRegisterMetaType<std::shared_ptr<const scene::Scene>>();
+    TestGui test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_gui.moc"
