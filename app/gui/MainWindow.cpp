@@ -1,19 +1,23 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "OffscreenRenderer.h"
 #include "XmlHighlighter.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
 #include <QHBoxLayout>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -23,6 +27,7 @@
 #include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTextBlock>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -79,6 +84,20 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection, Q_ARG(int, m_stride));
     connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
 
+    applyPreferences(Preferences::load());
+    connect(m_viewport, &Viewport::cameraChanged, this, [this] {
+        if (m_recordedFrames >= 0 && m_recordAction && m_recordAction->isChecked())
+            QMetaObject::invokeMethod(m_worker, "updateRecordingCamera", Qt::QueuedConnection,
+                                      Q_ARG(gaitsym::render::Camera, m_viewport->drawnCamera()),
+                                      Q_ARG(gaitsym::render::RenderStyle, m_viewport->style()));
+    });
+    connect(m_worker, &SimulationWorker::recorded, this, [this](int frames, const QString &last) {
+        m_recordedFrames = frames;
+        statusBar()->showMessage(QString("Recording: %1 frames (last %2)").arg(frames).arg(last));
+    });
+    connect(m_worker, &SimulationWorker::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 10000); });
+
     QSettings settings;
     restoreGeometry(settings.value("MainWindowGeometry").toByteArray());
     restoreState(settings.value("MainWindowState").toByteArray());
@@ -132,9 +151,21 @@ void MainWindow::buildDocks()
 void MainWindow::buildMenus()
 {
     QMenu *file = menuBar()->addMenu("&File");
+    file->addAction("&New from Geometry…", QKeySequence::New, this,
+                    &MainWindow::newFromGeometryDialog);
     file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::openDialog);
     m_recentMenu = file->addMenu("Open &Recent");
     file->addAction("&Reload", QKeySequence("Ctrl+R"), this, &MainWindow::reload);
+    file->addAction("Save Model &State As…", this, [this] { saveModelStateDialog(false); });
+    file->addAction("Save Model State (&World) As…", this, [this] { saveModelStateDialog(true); });
+    file->addSeparator();
+    file->addAction("Snapshot…", QKeySequence("Ctrl+P"), this, &MainWindow::snapshotAction);
+    m_recordAction = file->addAction("Record Frames");
+    m_recordAction->setCheckable(true);
+    connect(m_recordAction, &QAction::toggled, this, &MainWindow::recordToggled);
+    file->addSeparator();
+    file->addAction("&Preferences…", QKeySequence::Preferences, this,
+                    &MainWindow::preferencesDialog);
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
 
@@ -220,7 +251,7 @@ void MainWindow::openFile(const QString &path)
     m_keepCamera = false;
     statusBar()->showMessage("Loading " + path + "…");
     QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection, Q_ARG(QString, m_pendingFile),
-                              Q_ARG(QString, QString()));
+                              Q_ARG(QString, m_preferences.graphicsPath));
 }
 
 void MainWindow::reload()
@@ -230,7 +261,7 @@ void MainWindow::reload()
     m_pendingFile = m_file;
     m_keepCamera = true;
     QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection, Q_ARG(QString, m_file),
-                              Q_ARG(QString, QString()));
+                              Q_ARG(QString, m_preferences.graphicsPath));
 }
 
 void MainWindow::applyEditor()
@@ -241,7 +272,7 @@ void MainWindow::applyEditor()
     m_keepCamera = true;
     QMetaObject::invokeMethod(m_worker, "loadText", Qt::QueuedConnection,
                               Q_ARG(QString, m_editor->toPlainText()), Q_ARG(QString, m_file),
-                              Q_ARG(QString, QString()));
+                              Q_ARG(QString, m_preferences.graphicsPath));
 }
 
 bool MainWindow::saveEditor()
@@ -502,6 +533,201 @@ void MainWindow::closeEvent(QCloseEvent *event)
     settings.setValue("MainWindowGeometry", saveGeometry());
     settings.setValue("MainWindowState", saveState());
     QMainWindow::closeEvent(event);
+}
+
+void MainWindow::newFromGeometryDialog()
+{
+    const QStringList files = QFileDialog::getOpenFileNames(
+        this, "New model from meshes", QString(), "Meshes (*.obj *.stl *.ply);;All (*)");
+    if (!files.isEmpty())
+        newFromGeometry(files);
+}
+
+void MainWindow::newFromGeometry(const QStringList &meshFiles)
+{
+    if (meshFiles.isEmpty())
+        return;
+    QString bodies;
+    for (int i = 0; i < meshFiles.size(); ++i)
+        bodies +=
+            QString(R"xml(  <BODY ID="Body%1" Mass="1" MOI="1 1 1 0 0 0" Position="World 0 0 0"
+        Quaternion="World 1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"
+        GraphicFile="%2" Scale="1.0" Offset="0 0 0" Density="-1" Clockwise="false"/>
+)xml")
+                .arg(i)
+                .arg(QFileInfo(meshFiles[i]).absoluteFilePath().toHtmlEscaped());
+    const QString text = QString(R"xml(<?xml version="1.0"?>
+<!-- A new model made from meshes by GaitSym's New from Geometry. -->
+<GAITSYMODE>
+  <STATE SimulationTime="0"/>
+  <IOCONTROL OldStyleInputs="false" SanityCheckAxis="Y" SanityCheckLeft="" SanityCheckRight=""/>
+  <GLOBAL AllowInternalCollisions="false" BMR="0" CFM="1e-10" ContactMaxCorrectingVel="100"
+          ContactSurfaceLayer="0.001" DistanceTravelledBodyID="Body0" ERP="0.2"
+          FitnessType="DistanceTravelled" GravityVector="0.0 0.0 -9.81"
+          IntegrationStepSize="1e-4" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
+          TimeLimit="3"/>
+  <INTERFACE TrackBodyID="Body0"/>
+  <ENVIRONMENT Plane="0 0 1 0"/>
+%1</GAITSYMODE>
+)xml")
+                             .arg(bodies);
+    // Like GaitSym 2014, the model is not saved for the user: it lives in a temporary folder
+    // until Save in the editor writes it, or it is saved elsewhere from the editor's text.
+    if (m_newModelFolder.isEmpty() || !QFileInfo(m_newModelFolder).isDir()) {
+        QTemporaryDir dir(QDir::tempPath() + "/gaitsym-new-XXXXXX");
+        dir.setAutoRemove(false);
+        m_newModelFolder = dir.path();
+    }
+    const QString path =
+        m_newModelFolder + "/" + QFileInfo(meshFiles[0]).completeBaseName() + ".xml";
+    QSaveFile out(path);
+    if (!out.open(QIODevice::WriteOnly) || out.write(text.toUtf8()) < 0 || !out.commit()) {
+        QMessageBox::warning(this, "New from Geometry", "Cannot write " + path);
+        return;
+    }
+    openFile(path);
+}
+
+QString MainWindow::saveModelState(const QString &path, bool world)
+{
+    QString error;
+    QMetaObject::invokeMethod(m_worker, "saveModelState", Qt::BlockingQueuedConnection,
+                              Q_RETURN_ARG(QString, error), Q_ARG(QString, path),
+                              Q_ARG(bool, world));
+    return error;
+}
+
+void MainWindow::saveModelStateDialog(bool world)
+{
+    const QString path = QFileDialog::getSaveFileName(
+        this, world ? "Save the model state (world)" : "Save the model state",
+        QFileInfo(m_file).absolutePath() + "/ModelState.xml", "GaitSym models (*.xml)");
+    if (path.isEmpty())
+        return;
+    const QString error = saveModelState(path, world);
+    if (!error.isEmpty())
+        QMessageBox::warning(this, "Save Model State", error);
+    else
+        statusBar()->showMessage("Saved the model state to " + path, 5000);
+}
+
+bool MainWindow::snapshot(const QString &path)
+{
+    const QImage image = m_viewport->grabFramebuffer();
+    std::string error;
+    if (image.isNull() || !render::writePng(image, path.toStdString(), error)) {
+        statusBar()->showMessage("Cannot write " + path + ": " + QString::fromStdString(error));
+        return false;
+    }
+    statusBar()->showMessage("Snapshot " + path, 5000);
+    return true;
+}
+
+void MainWindow::snapshotAction()
+{
+    // GaitSym 2014's naming: SnapshotNNNNN.png beside the model, one more than the highest.
+    const QDir folder = QFileInfo(m_file).absoluteDir();
+    int highest = -1;
+    for (const QString &name : folder.entryList({"Snapshot?????.*"}, QDir::Files))
+        highest = std::max(highest, name.mid(8, 5).toInt());
+    snapshot(folder.filePath(QString("Snapshot%1.png").arg(highest + 1, 5, 10, QChar('0'))));
+}
+
+void MainWindow::startRecording(const QString &folder)
+{
+    m_recordedFrames = 0;
+    QMetaObject::invokeMethod(m_worker, "startRecording", Qt::QueuedConnection,
+                              Q_ARG(QString, folder), Q_ARG(double, m_preferences.recordFps),
+                              Q_ARG(int, m_preferences.imageWidth),
+                              Q_ARG(int, m_preferences.imageHeight),
+                              Q_ARG(gaitsym::render::Camera, m_viewport->drawnCamera()),
+                              Q_ARG(gaitsym::render::RenderStyle, m_viewport->style()));
+}
+
+void MainWindow::stopRecording()
+{
+    QMetaObject::invokeMethod(m_worker, "stopRecording", Qt::QueuedConnection);
+}
+
+void MainWindow::recordToggled(bool on)
+{
+    if (!on) {
+        stopRecording();
+        return;
+    }
+    QString folder = m_preferences.moviePath;
+    if (QFileInfo(folder).isRelative())
+        folder = QFileInfo(m_file).absoluteDir().filePath(folder);
+    startRecording(folder);
+}
+
+void MainWindow::setDumps(const QStringList &ids, const QString &folder)
+{
+    m_dumpIds = ids;
+    QMetaObject::invokeMethod(m_worker, "setDumps", Qt::QueuedConnection, Q_ARG(QStringList, ids),
+                              Q_ARG(QString, folder));
+    restartSimulation();
+}
+
+void MainWindow::outputDialog()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle("Output Selection");
+    auto *v = new QVBoxLayout(&dialog);
+    v->addWidget(new QLabel("Write these elements' dump files while running (as -on ID):"));
+    auto *list = new QListWidget(&dialog);
+    for (const QString &id : m_info.dumpable) {
+        auto *item = new QListWidgetItem(id, list);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(m_dumpIds.contains(id) ? Qt::Checked : Qt::Unchecked);
+    }
+    v->addWidget(list);
+    auto *folder = new QLineEdit(QFileInfo(m_file).absolutePath(), &dialog);
+    v->addWidget(new QLabel("Folder:"));
+    v->addWidget(folder);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    v->addWidget(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    QStringList ids;
+    for (int i = 0; i < list->count(); ++i)
+        if (list->item(i)->checkState() == Qt::Checked)
+            ids.push_back(list->item(i)->text());
+    setDumps(ids, folder->text());
+}
+
+void MainWindow::applyPreferences(const Preferences &preferences)
+{
+    m_preferences = preferences;
+    m_preferences.applyTo(m_viewport->style());
+    m_viewport->camera().fieldOfViewDegrees = m_preferences.cameraFieldOfView;
+    m_stride = m_preferences.stride;
+    if (m_worker)
+        QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection,
+                                  Q_ARG(int, m_stride));
+    m_viewport->update();
+}
+
+void MainWindow::preferencesDialog()
+{
+    PreferencesDialog dialog(m_preferences, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    dialog.preferences().save();
+    applyPreferences(dialog.preferences());
+}
+
+void MainWindow::timeLimitDialog()
+{
+    bool ok = false;
+    const double limit = QInputDialog::getDouble(
+        this, "Time limit", "Simulated seconds (0: the model's TimeLimit); applies on restart:", 0,
+        0, 1e9, 3, &ok);
+    if (ok)
+        QMetaObject::invokeMethod(m_worker, "setTimeLimitOverride", Qt::QueuedConnection,
+                                  Q_ARG(double, limit));
 }
 
 } // namespace gaitsym::gui

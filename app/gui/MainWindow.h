@@ -3,6 +3,7 @@
 // (SimulationWorker); this window only sends it requests and draws what it sends back.
 #pragma once
 
+#include "Preferences.h"
 #include "SimulationWorker.h"
 #include "Viewport.h"
 
@@ -43,6 +44,24 @@ public:
     int loadsCompleted() const { return m_loadsCompleted; }
     int loadsFailed() const { return m_loadsFailed; }
     QThread *workerThread() { return &m_thread; }
+    int recordedFrames() const { return m_recordedFrames; }
+    const Preferences &preferences() const { return m_preferences; }
+
+    // A new model with one body per mesh file, a floor and GaitSym 2014's template GLOBAL
+    // values (behaviour notes 5.7), written to a temporary file and opened.
+    void newFromGeometry(const QStringList &meshFiles);
+    // Writes the model state; returns the error, or an empty string.
+    QString saveModelState(const QString &path, bool world);
+    // The viewport's picture as PNG (temporary file, then renamed).
+    bool snapshot(const QString &path);
+    // Frames of the running simulation at fixed simulated-time intervals, drawn offscreen at
+    // the preferences' image size, into the folder.
+    void startRecording(const QString &folder);
+    void stopRecording();
+    // Dump files (as the command line's -on) for these IDs, written into the folder; the
+    // model restarts so that the files start at t = 0.
+    void setDumps(const QStringList &ids, const QString &folder);
+    void applyPreferences(const Preferences &preferences);
 
 public slots:
     void runSimulation();
@@ -84,6 +103,13 @@ private:
     void loadEditorFromDisk();
     void fileChangedOnDisk(const QString &path);
     void openDialog();
+    void newFromGeometryDialog();
+    void saveModelStateDialog(bool world);
+    void snapshotAction();
+    void recordToggled(bool on);
+    void outputDialog();
+    void preferencesDialog();
+    void timeLimitDialog();
 
     QThread m_thread;
     SimulationWorker *m_worker = nullptr;
@@ -106,6 +132,11 @@ private:
     long long m_framesReceived = 0;
     int m_loadsCompleted = 0, m_loadsFailed = 0;
     int m_stride = 100;
+    int m_recordedFrames = 0;
+    Preferences m_preferences;
+    QAction *m_recordAction = nullptr;
+    QStringList m_dumpIds;
+    QString m_newModelFolder;
 };
 
 } // namespace gaitsym::gui

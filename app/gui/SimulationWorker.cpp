@@ -188,6 +188,94 @@ void SimulationWorker::refresh()
     publish();
 }
 
+QString SimulationWorker::saveModelState(const QString &path, bool world)
+{
+    if (!m_sim)
+        return "no model is loaded";
+    std::string message;
+    if (!m_sim->writeModelState(path.toStdString(),
+                                world ? ModelStateForm::World : ModelStateForm::Relative, false,
+                                message))
+        return QString::fromStdString(message);
+    return QString();
+}
+
+void SimulationWorker::startRecording(const QString &folder, double fps, int width, int height,
+                                      const render::Camera &camera,
+                                      const render::RenderStyle &style)
+{
+    if (!m_sim || !(fps > 0))
+        return;
+    if (!QDir().mkpath(folder)) {
+        emit message("Cannot create the frames folder " + folder);
+        return;
+    }
+    if (!m_offscreen) {
+        std::string error;
+        m_offscreen = render::OffscreenRenderer::create(error);
+        if (!m_offscreen) {
+            emit message(QString::fromStdString("Cannot record: " + error));
+            return;
+        }
+    }
+    m_recording = std::make_unique<Recording>();
+    m_recording->folder = folder;
+    m_recording->fps = fps;
+    m_recording->width = width;
+    m_recording->height = height;
+    m_recording->camera = camera;
+    m_recording->style = style;
+    m_recording->startTime = m_sim->time();
+    recordIfDue(); // the first frame is the state now
+}
+
+void SimulationWorker::updateRecordingCamera(const render::Camera &camera,
+                                             const render::RenderStyle &style)
+{
+    if (m_recording) {
+        m_recording->camera = camera;
+        m_recording->style = style;
+    }
+}
+
+void SimulationWorker::stopRecording()
+{
+    m_recording.reset();
+}
+
+void SimulationWorker::recordIfDue()
+{
+    Recording &r = *m_recording;
+    const double t = m_sim->time() - r.startTime;
+    if (t < double(r.next) / r.fps - 0.5 * m_sim->stepSize())
+        return;
+    const scene::Scene s = m_builder->build();
+    std::string error;
+    const QImage image =
+        m_offscreen->render(s, r.camera.tracked(s), r.style, r.width, r.height, &error);
+    if (image.isNull()) {
+        emit message(QString::fromStdString("Recording stopped: " + error));
+        m_recording.reset();
+        return;
+    }
+    // Every frame time this step reached gets its file (a step longer than a frame repeats
+    // the picture), so the count matches the simulated time, as with --frames.
+    QString path;
+    while (t >= double(r.next) / r.fps - 0.5 * m_sim->stepSize()) {
+        char name[64];
+        std::snprintf(name, sizeof name, "/frame%06lld.png", r.next);
+        path = r.folder + name;
+        if (!render::writePng(image, path.toStdString(), error)) {
+            emit message(QString::fromStdString("Recording stopped: " + error));
+            m_recording.reset();
+            return;
+        }
+        ++r.next;
+        ++r.written;
+    }
+    emit recorded(r.written, path);
+}
+
 bool SimulationWorker::stepOnce()
 {
     if (m_sim->shouldQuit()) {
@@ -196,6 +284,8 @@ bool SimulationWorker::stepOnce()
         return false;
     }
     m_sim->step();
+    if (m_recording)
+        recordIfDue();
     if (m_sim->testForCatastrophe()) {
         m_ended = true;
         m_endReason = QString::fromStdString(m_sim->endReason());

@@ -3,6 +3,9 @@
 // work with queued calls and receives Scene snapshots and status to draw.
 #pragma once
 
+#include "Camera.h"
+#include "OffscreenRenderer.h"
+#include "RenderStyle.h"
 #include "scene/SceneBuilder.h"
 #include "sim/Simulation.h"
 
@@ -70,6 +73,17 @@ public slots:
     void setTrackBody(const QString &bodyId);
     // Sends the current snapshot again.
     void refresh();
+    // Writes the current state as a model file (relative or world form); returns the error,
+    // or an empty string.
+    QString saveModelState(const QString &path, bool world);
+    // Frames at fixed simulation-time intervals (fps per simulated second), drawn offscreen
+    // as the command line's --frames draws them, into folder/frame000000.png ...
+    void startRecording(const QString &folder, double fps, int width, int height,
+                        const gaitsym::render::Camera &camera,
+                        const gaitsym::render::RenderStyle &style);
+    void updateRecordingCamera(const gaitsym::render::Camera &camera,
+                               const gaitsym::render::RenderStyle &style);
+    void stopRecording();
 
 signals:
     void loaded(const gaitsym::gui::ModelInfo &info,
@@ -79,6 +93,7 @@ signals:
     void frame(std::shared_ptr<const gaitsym::scene::Scene> scene,
                const gaitsym::gui::RunStatus &status);
     void message(const QString &text);
+    void recorded(int frames, const QString &lastFile);
 
 private:
     bool build(ModelDescription description, const QString &graphicsRoot,
@@ -103,6 +118,18 @@ private:
     bool m_ended = false;
     QString m_endReason;
     QString m_trackBody;
+    void recordIfDue();
+    struct Recording {
+        QString folder;
+        double fps = 30, startTime = 0;
+        int width = 1280, height = 720;
+        long long next = 0;
+        int written = 0;
+        render::Camera camera;
+        render::RenderStyle style;
+    };
+    std::unique_ptr<Recording> m_recording;
+    std::unique_ptr<render::OffscreenRenderer> m_offscreen;
 };
 
 QList<DiagnosticItem> toItems(const DiagnosticList &list);
@@ -113,3 +140,5 @@ Q_DECLARE_METATYPE(gaitsym::gui::DiagnosticItem)
 Q_DECLARE_METATYPE(gaitsym::gui::RunStatus)
 Q_DECLARE_METATYPE(gaitsym::gui::ModelInfo)
 Q_DECLARE_METATYPE(std::shared_ptr<const gaitsym::scene::Scene>)
+Q_DECLARE_METATYPE(gaitsym::render::Camera)
+Q_DECLARE_METATYPE(gaitsym::render::RenderStyle)

@@ -27,6 +27,8 @@ int main(int argc, char **argv)
     qRegisterMetaType<gaitsym::gui::RunStatus>();
     qRegisterMetaType<gaitsym::gui::ModelInfo>();
     qRegisterMetaType<std::shared_ptr<const gaitsym::scene::Scene>>();
+    qRegisterMetaType<gaitsym::render::Camera>();
+    qRegisterMetaType<gaitsym::render::RenderStyle>();
 
     QCommandLineParser parser;
     parser.setApplicationDescription("GaitSym: build, run and watch gait models");

@@ -6,12 +6,14 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -69,8 +71,13 @@ class TestGui : public QObject {
 
     bool waitForSteps(MainWindow &w, long long steps)
     {
-        return QTest::qWaitFor(
-            [&] { return w.lastStatus().steps == steps && !w.lastStatus().running; }, 60000);
+        (void)QTest::qWaitFor(
+            [&] {
+                return (w.lastStatus().steps == steps || w.lastStatus().ended) &&
+                       !w.lastStatus().running;
+            },
+            60000);
+        return w.lastStatus().steps == steps;
     }
 
 private slots:
@@ -324,6 +331,110 @@ private slots:
         w.setFollowBody("Pelvis");
     }
 
+    // Two mesh files make a model with two bodies that runs.
+    void newFromGeometry()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        for (const char *name : {"left.obj", "right.obj"}) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(
+                "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+        }
+        const int loads = w.loadsCompleted();
+        w.newFromGeometry({dir.filePath("left.obj"), dir.filePath("right.obj")});
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
+        QCOMPARE(w.modelInfo().bodies, QStringList({"Body0", "Body1"}));
+        QVERIFY(w.viewport()->currentScene()->bodies.at(0).mesh);
+        QVERIFY(w.currentFile().endsWith("/left.xml"));
+        w.stepSimulation(100);
+        QVERIFY(waitForSteps(w, 100));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    // A preference set in the dialog survives a restart of the application.
+    void preferencesSurviveARestart()
+    {
+        PreferencesDialog dialog(m_window->preferences());
+        auto *radius = dialog.findChild<QDoubleSpinBox *>("Muscleradius(m)");
+        QVERIFY(radius);
+        radius->setValue(0.0123);
+        auto *stride = dialog.findChild<QSpinBox *>("Stepsbetweendisplayedframes");
+        QVERIFY(stride);
+        stride->setValue(37);
+        dialog.preferences().save();
+        MainWindow again;
+        QCOMPARE(again.preferences().strapRadius, 0.0123);
+        QCOMPARE(again.viewport()->style().strapRadius, 0.0123);
+        QCOMPARE(again.preferences().stride, 37);
+        Preferences().save(); // the defaults again for the other tests
+    }
+
+    // The output selection writes the chosen elements' dump files.
+    void outputSelectionWritesDumps()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        QVERIFY(w.modelInfo().dumpable.contains("Pelvis"));
+        QVERIFY(w.modelInfo().dumpable.contains("LeftKneeExtensor"));
+        const int loads = w.loadsCompleted();
+        w.setDumps({"Pelvis", "LeftKneeExtensor"}, dir.path());
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
+        w.stepSimulation(100);
+        QVERIFY(waitForSteps(w, 100));
+        const int again = w.loadsCompleted();
+        w.setDumps({}, QString()); // restarts: the files are complete
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > again; }, 20000));
+        for (const char *name :
+             {"Pelvis.dump", "LeftKneeExtensor.dump", "LeftKneeExtensorStrap.dump"}) {
+            QFile f(dir.filePath(name));
+            QVERIFY2(f.open(QIODevice::ReadOnly), name);
+            const QList<QByteArray> lines = f.readAll().split('\n');
+            QVERIFY2(lines.first().startsWith("Time"), name);
+            QVERIFY2(lines.size() >= 100, name);
+        }
+        QVERIFY(!QFile::exists(dir.filePath("Pelvis.dump.tmp")));
+    }
+
+    // Record frames: one PNG every 1/fps of simulated time, at the preferences' size.
+    void recordFramesWritesTheExpectedNumber()
+    {
+        MainWindow &w = *m_window;
+        Preferences p = w.preferences();
+        p.imageWidth = 160;
+        p.imageHeight = 120;
+        p.recordFps = 30;
+        w.applyPreferences(p);
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
+        QTemporaryDir dir;
+        w.startRecording(dir.filePath("frames"));
+        w.stepSimulation(1000); // 0.1 s: frames at 0, 1/30, 2/30 and 3/30 s
+        QVERIFY(waitForSteps(w, 1000));
+        QVERIFY(QTest::qWaitFor([&] { return w.recordedFrames() == 4; }, 20000));
+        w.stopRecording();
+        const QStringList files = QDir(dir.filePath("frames")).entryList({"*.png"});
+        QCOMPARE(files.size(), 4);
+        QCOMPARE(QImage(dir.filePath("frames/frame000003.png")).size(), QSize(160, 120));
+        w.applyPreferences(Preferences());
+    }
+
+    // The GUI's snapshot is the viewport's picture; the model state saves and reopens.
+    void snapshotAndModelState()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        QVERIFY(w.snapshot(dir.filePath("snap.png")));
+        const QImage saved(dir.filePath("snap.png"));
+        QCOMPARE(saved.size(), w.viewport()->grabFramebuffer().size());
+        w.stepSimulation(500);
+        QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 20000));
+        QCOMPARE(w.saveModelState(dir.filePath("state.xml"), false), QString());
+        QVERIFY(openAndWait(w, dir.filePath("state.xml")));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
     // The viewport's picture equals the offscreen renderer's of the same scene and camera.
     void viewportMatchesOffscreen()
     {
@@ -365,6 +476,8 @@ int main(int argc, char **argv)
     qRegisterMetaType<RunStatus>();
     qRegisterMetaType<ModelInfo>();
     qRegisterMetaType<std::shared_ptr<const scene::Scene>>();
+    qRegisterMetaType<render::Camera>();
+    qRegisterMetaType<render::RenderStyle>();
     TestGui test;
     return QTest::qExec(&test, argc, argv);
 }
