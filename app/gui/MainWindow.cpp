@@ -4,6 +4,8 @@
 #include "OffscreenRenderer.h"
 #include "XmlHighlighter.h"
 
+#include <assimp/version.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -314,6 +316,11 @@ void MainWindow::stepSimulation(long long steps)
     QMetaObject::invokeMethod(m_worker, "step", Qt::QueuedConnection, Q_ARG(long long, steps));
 }
 
+void MainWindow::setRealTime(bool on)
+{
+    QMetaObject::invokeMethod(m_worker, "setRealTime", Qt::QueuedConnection, Q_ARG(bool, on));
+}
+
 void MainWindow::stepFrame()
 {
     stepSimulation(m_stride);
@@ -535,6 +542,20 @@ void MainWindow::closeEvent(QCloseEvent *event)
     QMainWindow::closeEvent(event);
 }
 
+QString MainWindow::aboutText() const
+{
+    return QString("GaitSym %1: gait simulation with multibody dynamics.\n\n"
+                   "Qt %2\nODE %3\nEigen %4.%5.%6\nassimp %7.%8.%9\n%10")
+        .arg(QApplication::applicationVersion(), qVersion(), GAITSYM_ODE_VERSION)
+        .arg(EIGEN_WORLD_VERSION)
+        .arg(EIGEN_MAJOR_VERSION)
+        .arg(EIGEN_MINOR_VERSION)
+        .arg(aiGetVersionMajor())
+        .arg(aiGetVersionMinor())
+        .arg(aiGetVersionPatch())
+        .arg(m_viewport->glDescription());
+}
+
 void MainWindow::newFromGeometryDialog()
 {
     const QStringList files = QFileDialog::getOpenFileNames(
@@ -703,6 +724,7 @@ void MainWindow::applyPreferences(const Preferences &preferences)
     m_preferences = preferences;
     m_preferences.applyTo(m_viewport->style());
     m_viewport->camera().fieldOfViewDegrees = m_preferences.cameraFieldOfView;
+    m_viewport->setPreferYUp(m_preferences.yUp);
     m_stride = m_preferences.stride;
     if (m_worker)
         QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection,

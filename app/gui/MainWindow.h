@@ -62,6 +62,8 @@ public:
     // model restarts so that the files start at t = 0.
     void setDumps(const QStringList &ids, const QString &folder);
     void applyPreferences(const Preferences &preferences);
+    // Version, and the libraries' versions (Help ▸ About).
+    QString aboutText() const;
 
 public slots:
     void runSimulation();
@@ -70,6 +72,8 @@ public slots:
     void stepSimulation(long long steps = 1);
     void stepFrame();
     void restartSimulation();
+    // Simulated time keeps pace with the clock (on), or runs as fast as it can (off).
+    void setRealTime(bool on);
     void reload();
     // Re-reads the edited text into the simulation, keeping the camera.
     void applyEditor();

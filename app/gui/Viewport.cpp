@@ -92,7 +92,7 @@ void Viewport::frameScene()
     m_camera.farClip = m_camera.distance * 100;
     if (m_scene->trackBodyPosition)
         m_camera.trackingOffset = m_camera.target.x() - m_scene->trackBodyPosition->x();
-    m_camera.yUp = m_scene->yUp;
+    m_camera.yUp = m_scene->yUp || m_preferYUp;
     emit cameraChanged();
     update();
 }

@@ -32,6 +32,8 @@ public:
     QString glDescription() const;
     int framesDrawn() const { return m_framesDrawn; }
 
+    // Y up for models that do not set GLOBAL YUp (the preference).
+    void setPreferYUp(bool yUp) { m_preferYUp = yUp; }
     // Aims the camera at the scene's bodies from the current direction.
     void frameScene();
 
@@ -55,6 +57,7 @@ private:
     QString m_error;
     QPoint m_lastMouse;
     int m_framesDrawn = 0;
+    bool m_preferYUp = false;
 };
 
 } // namespace gaitsym::gui

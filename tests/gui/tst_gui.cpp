@@ -435,6 +435,39 @@ private slots:
         QVERIFY(openAndWait(w, kExample));
     }
 
+    // A model whose mesh is missing opens with a located warning in the status window, and
+    // About names the libraries.
+    void missingMeshIsAWarning()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        QString text;
+        {
+            QFile f(kExample);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            text = QString::fromUtf8(f.readAll());
+        }
+        const qsizetype at = text.indexOf("<BODY ID=\"Pelvis\"");
+        QVERIFY(at > 0);
+        text.insert(at + 5, " GraphicFile=\"gone.obj\"");
+        const int line = int(text.left(at).count('\n')) + 1;
+        QFile f(dir.filePath("meshless.xml"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(text.toUtf8());
+        f.close();
+        QVERIFY(openAndWait(w, f.fileName()));
+        bool found = false;
+        for (int i = 0; i < w.statusList()->count(); ++i)
+            found |= w.statusList()->item(i)->text().contains(
+                QString("meshless.xml:%1:").arg(line)) &&
+                     w.statusList()->item(i)->text().contains("gone.obj");
+        QVERIFY(found);
+        QVERIFY(w.aboutText().contains("ODE 0.16"));
+        QVERIFY(w.aboutText().contains("assimp 5."));
+        QVERIFY(w.aboutText().contains("OpenGL"));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
     // The viewport's picture equals the offscreen renderer's of the same scene and camera.
     void viewportMatchesOffscreen()
     {
