@@ -10,6 +10,7 @@ configure_file(Shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/Shaders.h @ONLY)
 add_library(renderer STATIC
     Camera.cpp
     GlFunctions.cpp
+    MovieWriter.cpp
     OffscreenContext.cpp
     OffscreenRenderer.cpp
     Renderer.cpp

@@ -15,13 +15,14 @@ using ProcResolver = void *(*)(const char *name, void *context);
 // X(name) for each function: the member is `name` without its gl prefix.
 #define GAITSYM_GL_FUNCTIONS(X)                                                                    \
     X(ActiveTexture)                                                                               \
-    X(AttachShader) X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BindVertexArray)        \
-        X(BlendFunc) X(BlitFramebuffer) X(BufferData) X(CheckFramebufferStatus) X(Clear)           \
-            X(ClearColor) X(CompileShader) X(CreateProgram) X(CreateShader) X(CullFace)            \
-                X(DeleteBuffers) X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers)     \
-                    X(DeleteShader) X(DeleteVertexArrays) X(DepthFunc) X(DepthMask) X(Disable) X(  \
-                        DrawArrays) X(DrawElements) X(Enable) X(EnableVertexAttribArray) X(Finish) \
-                        X(FramebufferRenderbuffer) X(FrontFace) X(GenBuffers) X(GenFramebuffers)   \
+    X(AttachShader)                                                                                \
+    X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BindVertexArray) X(BlendFunc)           \
+        X(BlitFramebuffer) X(BufferData) X(CheckFramebufferStatus) X(Clear) X(ClearColor)          \
+            X(CompileShader) X(CreateProgram) X(CreateShader) X(CullFace) X(DeleteBuffers)         \
+                X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader)      \
+                    X(DeleteVertexArrays) X(DepthFunc) X(DepthMask) X(Disable) X(DrawArrays)       \
+                        X(DrawElements) X(Enable) X(EnableVertexAttribArray) X(Finish) X(          \
+                            FramebufferRenderbuffer) X(FrontFace) X(GenBuffers) X(GenFramebuffers) \
                             X(GenRenderbuffers) X(GenVertexArrays) X(GetError) X(GetIntegerv)      \
                                 X(GetProgramInfoLog) X(GetProgramiv) X(GetShaderInfoLog)           \
                                     X(GetShaderiv) X(GetString) X(GetUniformLocation)              \

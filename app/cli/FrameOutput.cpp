@@ -4,7 +4,6 @@
 #include "sim/Simulation.h"
 
 #include <QDir>
-#include <QStandardPaths>
 #include <QTemporaryFile>
 
 #include <cmath>
@@ -61,15 +60,7 @@ FrameOutput::FrameOutput(Simulation &simulation, const FrameOptions &options,
 {
 }
 
-FrameOutput::~FrameOutput()
-{
-    if (m_ffmpeg) {
-        m_ffmpeg->kill();
-        m_ffmpeg->waitForFinished(5000);
-        std::error_code ignored;
-        std::filesystem::remove(m_moviePartial, ignored);
-    }
-}
+FrameOutput::~FrameOutput() = default;
 
 std::unique_ptr<FrameOutput> FrameOutput::start(Simulation &simulation, const FrameOptions &options,
                                                 const std::string &graphicsRoot, bool progress,
@@ -91,13 +82,9 @@ std::unique_ptr<FrameOutput> FrameOutput::start(Simulation &simulation, const Fr
         if (!folderIsWritable(folder.empty() ? "." : folder, error))
             return nullptr;
     }
-    std::string ffmpeg;
     if (!options.movieFile.empty()) {
-        ffmpeg = QStandardPaths::findExecutable("ffmpeg").toStdString();
-        if (ffmpeg.empty()) {
-            error = "--movie needs ffmpeg, which is not installed. Install it with "
-                    "'sudo apt-get install ffmpeg', or write frames with --frames DIR and make "
-                    "the movie from them later";
+        if (render::MovieWriter::findFfmpeg().empty()) {
+            error = "--movie: " + render::MovieWriter::ffmpegMissingMessage();
             return nullptr;
         }
         const std::string folder = std::filesystem::path(options.movieFile).parent_path().string();
@@ -153,42 +140,9 @@ std::unique_ptr<FrameOutput> FrameOutput::start(Simulation &simulation, const Fr
         out->m_framesExpected = (long long)(std::floor(limit * options.fps + 1e-9)) + 1;
     out->m_snapshotDone.assign(options.snapshots.size(), false);
 
-    if (!ffmpeg.empty()) {
-        const std::filesystem::path movie(options.movieFile);
-        out->m_moviePartial = (movie.parent_path() /
-                               (movie.stem().string() + ".partial" + movie.extension().string()))
-                                  .string();
-        out->m_ffmpeg = std::make_unique<QProcess>();
-        out->m_ffmpeg->setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        const QString size = QString("%1x%2").arg(options.width).arg(options.height);
-        out->m_ffmpeg->start(QString::fromStdString(ffmpeg),
-                             {"-hide_banner",
-                              "-loglevel",
-                              "error",
-                              "-y",
-                              "-f",
-                              "rawvideo",
-                              "-pix_fmt",
-                              "rgb24",
-                              "-s",
-                              size,
-                              "-r",
-                              QString::number(options.fps, 'g', 12),
-                              "-i",
-                              "-",
-                              "-an",
-                              "-vf",
-                              "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-                              "-c:v",
-                              "libx264",
-                              "-pix_fmt",
-                              "yuv420p",
-                              QString::fromStdString(out->m_moviePartial)});
-        if (!out->m_ffmpeg->waitForStarted(10000)) {
-            error = "ffmpeg (" + ffmpeg + ") did not start";
-            return nullptr;
-        }
-    }
+    if (!options.movieFile.empty() &&
+        !out->m_movie.start(options.movieFile, options.width, options.height, options.fps, error))
+        return nullptr;
     return out;
 }
 
@@ -199,23 +153,10 @@ QImage FrameOutput::draw(std::string &error)
                               m_options.height, &error);
 }
 
-bool FrameOutput::writeMovieFrame(const QImage &image, std::string &error)
-{
-    for (int y = 0; y < image.height(); ++y)
-        m_ffmpeg->write(reinterpret_cast<const char *>(image.constScanLine(y)),
-                        qint64(image.width()) * 3);
-    while (m_ffmpeg->bytesToWrite() > 0)
-        if (!m_ffmpeg->waitForBytesWritten(30000)) {
-            error = "ffmpeg stopped taking frames: " + m_ffmpeg->errorString().toStdString();
-            return false;
-        }
-    return true;
-}
-
 bool FrameOutput::update(std::string &error)
 {
     const double t = m_simulation.time(), h = m_simulation.stepSize();
-    const bool streaming = !m_options.framesFolder.empty() || m_ffmpeg;
+    const bool streaming = !m_options.framesFolder.empty() || m_movie.active();
     std::optional<QImage> image;
     auto current = [&]() -> const QImage * {
         if (!image)
@@ -234,7 +175,7 @@ bool FrameOutput::update(std::string &error)
                 return false;
             }
         }
-        if (m_ffmpeg && !writeMovieFrame(*frame, error))
+        if (m_movie.active() && !m_movie.addFrame(*frame, error))
             return false;
         ++m_nextFrame;
         ++m_framesWritten;
@@ -280,25 +221,8 @@ bool FrameOutput::finish(std::string &error)
         }
         m_snapshotDone[i] = true;
     }
-    if (m_ffmpeg) {
-        m_ffmpeg->closeWriteChannel();
-        m_ffmpeg->waitForFinished(-1);
-        const bool encoded =
-            m_ffmpeg->exitStatus() == QProcess::NormalExit && m_ffmpeg->exitCode() == 0;
-        m_ffmpeg.reset();
-        std::error_code ec;
-        if (!encoded) {
-            error = "ffmpeg could not make the movie " + m_options.movieFile;
-            std::filesystem::remove(m_moviePartial, ec);
-            return false;
-        }
-        std::filesystem::rename(m_moviePartial, m_options.movieFile, ec);
-        if (ec) {
-            error = "cannot rename " + m_moviePartial + " to " + m_options.movieFile + ": " +
-                    ec.message();
-            return false;
-        }
-    }
+    if (m_movie.active() && !m_movie.finish(error))
+        return false;
     return ok;
 }
 

@@ -5,13 +5,12 @@
 
 #include "Camera.h"
 #include "FrameOptions.h"
+#include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "RenderStyle.h"
 #include "scene/SceneBuilder.h"
 
 #include <Eigen/Core>
-
-#include <QProcess>
 
 #include <memory>
 #include <optional>
@@ -48,7 +47,6 @@ private:
     FrameOutput(Simulation &simulation, const FrameOptions &options,
                 const SceneBuilderOptions &sceneOptions);
     QImage draw(std::string &error);
-    bool writeMovieFrame(const QImage &image, std::string &error);
 
     Simulation &m_simulation;
     FrameOptions m_options;
@@ -60,8 +58,7 @@ private:
     long long m_framesExpected = 0;
     int m_framesWritten = 0;
     std::vector<bool> m_snapshotDone;
-    std::unique_ptr<QProcess> m_ffmpeg;
-    std::string m_moviePartial;
+    render::MovieWriter m_movie;
     bool m_progress = false;
 };
 

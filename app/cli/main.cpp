@@ -19,11 +19,11 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <ctime>
-#include <set>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <iostream>
+#include <set>
 
 #include <unistd.h>
 
@@ -43,13 +43,16 @@ namespace {
 
 // Set by SIGINT/SIGTERM; the run loop ends at the next step, with every file complete.
 volatile std::sig_atomic_t gInterrupt = 0;
-extern "C" void onInterrupt(int signal) { gInterrupt = signal; }
+extern "C" void onInterrupt(int signal)
+{
+    gInterrupt = signal;
+}
 
 std::string bundledExample()
 {
     // Next to the build (resources/ of the source tree) or installed beside the binary.
-    for (const char *candidate :
-         {GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml", "../share/gaitsym/examples/walker/hopper.xml"})
+    for (const char *candidate : {GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml",
+                                  "../share/gaitsym/examples/walker/hopper.xml"})
         if (QFileInfo::exists(candidate))
             return candidate;
     return GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
@@ -138,8 +141,8 @@ bool writeSummary(const std::string &path, const Simulation &sim, const std::str
     }
     j += first ? "]\n}\n" : "\n  ]\n}\n";
     QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly) || file.write(j.data(), qint64(j.size())) != qint64(j.size()) ||
-        !file.commit()) {
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(j.data(), qint64(j.size())) != qint64(j.size()) || !file.commit()) {
         message = file.errorString().toStdString();
         return false;
     }
@@ -177,7 +180,8 @@ void printContacts(const Simulation &sim)
     for (const auto &g : sim.geoms()) {
         for (const Contact *c : g->contacts()) {
             std::fprintf(stderr, "Time %.17g Geom %s %s %s %.17g %.17g %.17g %.17g %.17g %.17g\n",
-                         sim.time(), g->id().c_str(), c->body1 ? c->body1->id().c_str() : "Static_Environment",
+                         sim.time(), g->id().c_str(),
+                         c->body1 ? c->body1->id().c_str() : "Static_Environment",
                          c->body2 ? c->body2->id().c_str() : "Static_Environment", c->position.x(),
                          c->position.y(), c->position.z(), c->feedback.f1[0], c->feedback.f1[1],
                          c->feedback.f1[2]);
@@ -196,9 +200,9 @@ int main(int argc, char **argv)
         return 0;
     }
     if (command.action == CommandLineResult::Version) {
-        std::cout << "gaitsym " GAITSYM_VERSION " (ODE " GAITSYM_ODE_VERSION ", Qt "
-                  << qVersion() << ", Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION
-                  << "." << EIGEN_MINOR_VERSION << ")\n";
+        std::cout << "gaitsym " GAITSYM_VERSION " (ODE " GAITSYM_ODE_VERSION ", Qt " << qVersion()
+                  << ", Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "."
+                  << EIGEN_MINOR_VERSION << ")\n";
         return 0;
     }
     if (command.action == CommandLineResult::Error) {
@@ -249,8 +253,9 @@ int main(int argc, char **argv)
     simOptions.kinematicsOutput = o.kinematicsOutput;
     simOptions.kinematicsStride = o.displaySkip;
     // Replayed kinematics: GLOBAL InputKinematicsFile overrides -J.
-    const std::string replay =
-        model.global.inputKinematicsFile.empty() ? o.kinematicsInput : model.global.inputKinematicsFile;
+    const std::string replay = model.global.inputKinematicsFile.empty()
+                                   ? o.kinematicsInput
+                                   : model.global.inputKinematicsFile;
     if (!replay.empty()) {
         std::vector<std::string> ids;
         for (const auto &b : model.bodies)
@@ -285,8 +290,8 @@ int main(int argc, char **argv)
     if (o.check) {
         std::cout << o.configFile << ": OK: " << model.bodies.size() << " bodies, "
                   << model.joints.size() << " joints, " << model.geoms.size() << " geoms, "
-                  << model.reporters.size() << " reporters; "
-                  << model.diagnostics.warningCount() << " warning(s)\n";
+                  << model.reporters.size() << " reporters; " << model.diagnostics.warningCount()
+                  << " warning(s)\n";
         return 0;
     }
     if ((sim->global().outputModelStateAtCycle >= 0 || o.modelState.atCycle >= 0) &&
@@ -310,8 +315,8 @@ int main(int argc, char **argv)
     std::unique_ptr<FrameOutput> frames;
     std::string frameError;
     if (o.frames.wanted()) {
-        frames = FrameOutput::start(*sim, o.frames, o.graphicsRoot, isatty(2) && !o.quiet,
-                                    frameError);
+        frames =
+            FrameOutput::start(*sim, o.frames, o.graphicsRoot, isatty(2) && !o.quiet, frameError);
         if (!frames) {
             std::cerr << "gaitsym: error: " << frameError << "\n";
             return 1;
@@ -360,7 +365,7 @@ int main(int argc, char **argv)
         std::cerr << "gaitsym: error: writing the dump file " << e << "\n";
     for (const auto &m : sim->runMessages())
         std::cerr << "gaitsym: warning: " << m << "\n";
-    std::string reason = gInterrupt ? "interrupted"
+    std::string reason = gInterrupt       ? "interrupted"
                          : wallClockLimit ? "run time limit (-r)"
                                           : sim->endReason();
     if ((sim->endKind() == EndKind::Abort || sim->endKind() == EndKind::NumericalFailure) &&

@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "XmlHighlighter.h"
 
@@ -165,6 +166,21 @@ void MainWindow::buildMenus()
     m_recordAction = file->addAction("Record Frames");
     m_recordAction->setCheckable(true);
     connect(m_recordAction, &QAction::toggled, this, &MainWindow::recordToggled);
+    QAction *movie = file->addAction("Record &Movie…");
+    movie->setCheckable(true);
+    connect(movie, &QAction::toggled, this, [this, movie](bool on) {
+        if (!on) {
+            stopRecording();
+            return;
+        }
+        const QString path = QFileDialog::getSaveFileName(
+            this, "Record a movie", QFileInfo(m_file).absoluteDir().filePath("movie.mp4"),
+            "MP4 movies (*.mp4)");
+        if (path.isEmpty() || !startMovie(path)) {
+            const QSignalBlocker block(movie);
+            movie->setChecked(false);
+        }
+    });
     file->addSeparator();
     file->addAction("&Preferences…", QKeySequence::Preferences, this,
                     &MainWindow::preferencesDialog);
@@ -663,6 +679,25 @@ void MainWindow::startRecording(const QString &folder)
                               Q_ARG(int, m_preferences.imageHeight),
                               Q_ARG(gaitsym::render::Camera, m_viewport->drawnCamera()),
                               Q_ARG(gaitsym::render::RenderStyle, m_viewport->style()));
+}
+
+bool MainWindow::startMovie(const QString &path)
+{
+    if (render::MovieWriter::findFfmpeg().empty()) {
+        QMessageBox::information(
+            this, "Record Movie",
+            QString::fromStdString(render::MovieWriter::ffmpegMissingMessage()));
+        statusBar()->showMessage("ffmpeg is not installed", 10000);
+        return false;
+    }
+    m_recordedFrames = 0;
+    QMetaObject::invokeMethod(m_worker, "startMovie", Qt::QueuedConnection, Q_ARG(QString, path),
+                              Q_ARG(double, m_preferences.recordFps),
+                              Q_ARG(int, m_preferences.imageWidth),
+                              Q_ARG(int, m_preferences.imageHeight),
+                              Q_ARG(gaitsym::render::Camera, m_viewport->drawnCamera()),
+                              Q_ARG(gaitsym::render::RenderStyle, m_viewport->style()));
+    return true;
 }
 
 void MainWindow::stopRecording()

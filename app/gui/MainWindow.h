@@ -58,6 +58,9 @@ public:
     // the preferences' image size, into the folder.
     void startRecording(const QString &folder);
     void stopRecording();
+    // The same frames as a movie through ffmpeg; returns false (and says how to get ffmpeg)
+    // when it is not installed.
+    bool startMovie(const QString &path);
     // Dump files (as the command line's -on) for these IDs, written into the folder; the
     // model restarts so that the files start at t = 0.
     void setDumps(const QStringList &ids, const QString &folder);

@@ -200,33 +200,61 @@ QString SimulationWorker::saveModelState(const QString &path, bool world)
     return QString();
 }
 
-void SimulationWorker::startRecording(const QString &folder, double fps, int width, int height,
+bool SimulationWorker::beginRecording(double fps, int width, int height,
                                       const render::Camera &camera,
                                       const render::RenderStyle &style)
 {
     if (!m_sim || !(fps > 0))
-        return;
-    if (!QDir().mkpath(folder)) {
-        emit message("Cannot create the frames folder " + folder);
-        return;
-    }
+        return false;
     if (!m_offscreen) {
         std::string error;
         m_offscreen = render::OffscreenRenderer::create(error);
         if (!m_offscreen) {
             emit message(QString::fromStdString("Cannot record: " + error));
-            return;
+            return false;
         }
     }
     m_recording = std::make_unique<Recording>();
-    m_recording->folder = folder;
     m_recording->fps = fps;
     m_recording->width = width;
     m_recording->height = height;
     m_recording->camera = camera;
     m_recording->style = style;
     m_recording->startTime = m_sim->time();
+    return true;
+}
+
+void SimulationWorker::startRecording(const QString &folder, double fps, int width, int height,
+                                      const render::Camera &camera,
+                                      const render::RenderStyle &style)
+{
+    stopRecording();
+    if (!QDir().mkpath(folder)) {
+        emit message("Cannot create the frames folder " + folder);
+        return;
+    }
+    if (!beginRecording(fps, width, height, camera, style))
+        return;
+    m_recording->folder = folder;
     recordIfDue(); // the first frame is the state now
+}
+
+void SimulationWorker::startMovie(const QString &path, double fps, int width, int height,
+                                  const render::Camera &camera, const render::RenderStyle &style)
+{
+    stopRecording();
+    if (!beginRecording(fps, width, height, camera, style))
+        return;
+    auto movie = std::make_unique<render::MovieWriter>();
+    std::string error;
+    if (!movie->start(path.toStdString(), width, height, fps, error)) {
+        m_recording.reset();
+        emit message(QString::fromStdString("Cannot make the movie: " + error));
+        return;
+    }
+    m_recording->movie = std::move(movie);
+    m_recording->folder = path;
+    recordIfDue();
 }
 
 void SimulationWorker::updateRecordingCamera(const render::Camera &camera,
@@ -240,6 +268,13 @@ void SimulationWorker::updateRecordingCamera(const render::Camera &camera,
 
 void SimulationWorker::stopRecording()
 {
+    if (m_recording && m_recording->movie) {
+        std::string error;
+        if (m_recording->movie->finish(error))
+            emit message("Wrote the movie " + m_recording->folder);
+        else
+            emit message(QString::fromStdString("The movie failed: " + error));
+    }
     m_recording.reset();
 }
 
@@ -262,6 +297,17 @@ void SimulationWorker::recordIfDue()
     // the picture), so the count matches the simulated time, as with --frames.
     QString path;
     while (t >= double(r.next) / r.fps - 0.5 * m_sim->stepSize()) {
+        if (r.movie) {
+            if (!r.movie->addFrame(image, error)) {
+                emit message(QString::fromStdString("Recording stopped: " + error));
+                m_recording.reset();
+                return;
+            }
+            path = r.folder;
+            ++r.next;
+            ++r.written;
+            continue;
+        }
         char name[64];
         std::snprintf(name, sizeof name, "/frame%06lld.png", r.next);
         path = r.folder + name;

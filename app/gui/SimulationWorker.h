@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Camera.h"
+#include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "RenderStyle.h"
 #include "scene/SceneBuilder.h"
@@ -81,6 +82,10 @@ public slots:
     void startRecording(const QString &folder, double fps, int width, int height,
                         const gaitsym::render::Camera &camera,
                         const gaitsym::render::RenderStyle &style);
+    // The same frames streamed to ffmpeg as a movie (FILE.mp4), when ffmpeg is installed.
+    void startMovie(const QString &path, double fps, int width, int height,
+                    const gaitsym::render::Camera &camera,
+                    const gaitsym::render::RenderStyle &style);
     void updateRecordingCamera(const gaitsym::render::Camera &camera,
                                const gaitsym::render::RenderStyle &style);
     void stopRecording();
@@ -127,7 +132,10 @@ private:
         int written = 0;
         render::Camera camera;
         render::RenderStyle style;
+        std::unique_ptr<render::MovieWriter> movie; // null: PNG files in folder
     };
+    bool beginRecording(double fps, int width, int height, const render::Camera &camera,
+                        const render::RenderStyle &style);
     std::unique_ptr<Recording> m_recording;
     std::unique_ptr<render::OffscreenRenderer> m_offscreen;
 };

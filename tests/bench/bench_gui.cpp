@@ -99,21 +99,23 @@ int main(int argc, char **argv)
         QFile f(csv);
         if (!f.open(QIODevice::WriteOnly))
             return 1;
-        f.write(QString("# %1, %2, %3\nmodel,steps,cli_s,gui_s,viewport_frames,viewport_fps,"
-                        "viewport_w,viewport_h,gui_share,realtime_fps\n%4,%5,%6,%7,%8,%9,%10,%11,%12,%13\n")
-                    .arg(QSysInfo::prettyProductName(), QSysInfo::currentCpuArchitecture(),
-                         window.viewport()->glDescription())
-                    .arg(QFileInfo(model).fileName())
-                    .arg(steps)
-                    .arg(cliSeconds, 0, 'f', 3)
-                    .arg(guiSeconds, 0, 'f', 3)
-                    .arg(frames)
-                    .arg(frames / guiSeconds, 0, 'f', 1)
-                    .arg(size.width())
-                    .arg(size.height())
-                    .arg((guiSeconds - cliSeconds) / guiSeconds, 0, 'f', 4)
-                    .arg(realTimeFrames / realTimeSeconds, 0, 'f', 1)
-                    .toUtf8());
+        f.write(
+            QString(
+                "# %1, %2, %3\nmodel,steps,cli_s,gui_s,viewport_frames,viewport_fps,"
+                "viewport_w,viewport_h,gui_share,realtime_fps\n%4,%5,%6,%7,%8,%9,%10,%11,%12,%13\n")
+                .arg(QSysInfo::prettyProductName(), QSysInfo::currentCpuArchitecture(),
+                     window.viewport()->glDescription())
+                .arg(QFileInfo(model).fileName())
+                .arg(steps)
+                .arg(cliSeconds, 0, 'f', 3)
+                .arg(guiSeconds, 0, 'f', 3)
+                .arg(frames)
+                .arg(frames / guiSeconds, 0, 'f', 1)
+                .arg(size.width())
+                .arg(size.height())
+                .arg((guiSeconds - cliSeconds) / guiSeconds, 0, 'f', 4)
+                .arg(realTimeFrames / realTimeSeconds, 0, 'f', 1)
+                .toUtf8());
     }
     return 0;
 }

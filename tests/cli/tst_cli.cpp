@@ -433,7 +433,7 @@ private slots:
                               dir.path());
         if (QStandardPaths::findExecutable("ffmpeg").isEmpty()) {
             QCOMPARE(r.exitCode, 1);
-            QVERIFY(r.err.contains("--movie needs ffmpeg, which is not installed"));
+            QVERIFY(r.err.contains("--movie: making a movie needs ffmpeg, which is not installed"));
             QVERIFY(r.err.contains("apt-get install ffmpeg"));
             QVERIFY(!QFile::exists(dir.filePath("run.mp4")));
         } else {

@@ -2,6 +2,7 @@
 // restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
 // body, and the viewport's picture against the offscreen renderer's.
 #include "MainWindow.h"
+#include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 
 #include <QApplication>
@@ -9,12 +10,14 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -420,6 +423,39 @@ private slots:
         w.applyPreferences(Preferences());
     }
 
+    // Record Movie streams the frames to ffmpeg when it is installed, and says how to get it
+    // when it is not.
+    void recordMovie()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        const QString path = dir.filePath("run.mp4");
+        if (render::MovieWriter::findFfmpeg().empty()) {
+            QTimer::singleShot(500, [] {
+                if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
+                    box->accept();
+            });
+            QVERIFY(!w.startMovie(path));
+            return;
+        }
+        Preferences p = w.preferences();
+        p.imageWidth = 160;
+        p.imageHeight = 120;
+        w.applyPreferences(p);
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
+        QVERIFY(w.startMovie(path));
+        w.stepSimulation(1000);
+        QVERIFY(waitForSteps(w, 1000));
+        QVERIFY(QTest::qWaitFor([&] { return w.recordedFrames() == 4; }, 20000));
+        w.stopRecording();
+        QVERIFY2(QTest::qWaitFor([&] { return QFile::exists(path); }, 20000),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(QFileInfo(path).size() > 0);
+        QVERIFY(!QFile::exists(dir.filePath("run.partial.mp4")));
+        w.applyPreferences(Preferences());
+    }
+
     // The GUI's snapshot is the viewport's picture; the model state saves and reopens.
     void snapshotAndModelState()
     {
@@ -458,9 +494,9 @@ private slots:
         QVERIFY(openAndWait(w, f.fileName()));
         bool found = false;
         for (int i = 0; i < w.statusList()->count(); ++i)
-            found |= w.statusList()->item(i)->text().contains(
-                QString("meshless.xml:%1:").arg(line)) &&
-                     w.statusList()->item(i)->text().contains("gone.obj");
+            found |=
+                w.statusList()->item(i)->text().contains(QString("meshless.xml:%1:").arg(line)) &&
+                w.statusList()->item(i)->text().contains("gone.obj");
         QVERIFY(found);
         QVERIFY(w.aboutText().contains("ODE 0.16"));
         QVERIFY(w.aboutText().contains("assimp 5."));
