@@ -12,6 +12,7 @@ add_library(renderer STATIC
     GlFunctions.cpp
     OffscreenContext.cpp
     OffscreenRenderer.cpp
+    Picking.cpp
     Renderer.cpp
 )
 target_include_directories(renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -2,7 +2,10 @@
 // (behaviour notes 5.3), with a floor and translucent geoms added.
 #pragma once
 
+#include <Eigen/Core>
+
 #include <array>
+#include <optional>
 
 namespace gaitsym::render {
 
@@ -28,6 +31,7 @@ struct RenderStyle {
     Colour dataTarget = Colour::rgb(255, 0, 128);
     Colour floor = Colour::rgb(205, 205, 200);
     Colour floorGrid = Colour::rgb(120, 120, 120);
+    Colour cursor = Colour::rgb(255, 255, 255);
 
     double environmentAxisSize = 1;
     double bodyAxisSize = 0.1;
@@ -38,6 +42,7 @@ struct RenderStyle {
     double reporterRadius = 0.005;
     double dataTargetRadius = 0.005;
     double gridSpacing = 1; // floor grid lines, metres
+    double cursorRadius = 0.005;
 
     bool showBodies = true;
     bool showMeshes = true; // false: bodies as their placeholder boxes
@@ -55,6 +60,8 @@ struct RenderStyle {
     bool activationColours = true;
     bool wireframe = false;
     int samples = 4; // multisampling, offscreen
+    // The desktop viewport's 3D cursor, a sphere of cursorRadius: drawn when set.
+    std::optional<Eigen::Vector3d> cursorPosition;
 };
 
 // GaitSym 2014's activation colour map: r = 1 − a, g = 2a (a < 0.5) or 2(1 − a), b = a.

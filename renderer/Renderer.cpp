@@ -433,6 +433,9 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
                 break;
             }
         }
+
+    if (style.cursorPosition)
+        addSphere(*style.cursorPosition, style.cursorRadius, style.cursor);
 }
 
 void Renderer::drawItem(const Item &item)

@@ -9,3 +9,10 @@ target_compile_definitions(tst_renderer PRIVATE
     GAITSYM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_test(NAME renderer COMMAND tst_renderer)
 set_tests_properties(renderer PROPERTIES LABELS "unit;render")
+
+# Picking: rays through the picture against meshes and boxes (no OpenGL).
+add_executable(tst_picking tst_picking.cpp)
+set_target_properties(tst_picking PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_picking PRIVATE renderer Qt6::Test)
+add_test(NAME picking COMMAND tst_picking)
+set_tests_properties(picking PROPERTIES LABELS "unit;render")
