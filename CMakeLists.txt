@@ -31,7 +31,7 @@ add_subdirectory(app/cli)
 # The desktop application: in the normal build (the sanitizer tree tests the core and the
 # command line, as the GUI tests need a display).
 if(NOT GAITSYM_SANITIZE)
-    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Charts)
     add_subdirectory(app/gui)
 endif()
 

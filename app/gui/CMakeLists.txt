@@ -1,13 +1,15 @@
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
     MainWindow.cpp
+    PlotDock.cpp
     SimulationWorker.cpp
     Viewport.cpp
     XmlHighlighter.cpp
 )
 set_target_properties(gaitsym_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(gaitsym_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaitsym_gui_lib PUBLIC simcore renderer Qt6::Widgets Qt6::OpenGLWidgets)
+target_link_libraries(gaitsym_gui_lib PUBLIC simcore renderer Qt6::Widgets Qt6::OpenGLWidgets
+    Qt6::Charts)
 
 add_executable(gaitsym-gui main.cpp)
 target_link_libraries(gaitsym-gui PRIVATE gaitsym_gui_lib)

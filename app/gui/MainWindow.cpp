@@ -1,10 +1,12 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "PlotDock.h"
 #include "XmlHighlighter.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
@@ -78,6 +80,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_thread.start();
     QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection, Q_ARG(int, m_stride));
     connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
+    buildPlotDock();
+    connectCursor();
 
     QSettings settings;
     restoreGeometry(settings.value("MainWindowGeometry").toByteArray());
@@ -204,6 +208,49 @@ void MainWindow::buildMenus()
     m_follow->addItem("(none)");
     bar->addWidget(m_follow);
     connect(m_follow, &QComboBox::currentTextChanged, this, &MainWindow::setFollowBody);
+}
+
+void MainWindow::buildPlotDock()
+{
+    m_plot = new PlotDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, m_plot);
+    connect(this, &MainWindow::modelLoaded, m_plot,
+            [this] { m_plot->setQuantities(m_info.quantities); });
+    connect(this, &MainWindow::frameShown, m_plot, [this] { m_plot->addSample(m_lastStatus); });
+}
+
+void MainWindow::connectCursor()
+{
+    connect(m_viewport, &Viewport::cursorMoved, this, &MainWindow::showCursor);
+    connect(m_viewport, &Viewport::pickMissed, this,
+            [this] { statusBar()->showMessage("3D cursor: nothing there to pick", 3000); });
+}
+
+void MainWindow::showCursor()
+{
+    // World coordinates, and the picked body's (as it is now): the clipboard gets the string
+    // an attachment point or anchor needs, e.g. "Pelvis 0.1 0 -0.05".
+    const std::optional<Eigen::Vector3d> world = m_viewport->cursorPosition();
+    if (!world)
+        return;
+    auto format = [](const Eigen::Vector3d &p, const QString &separator) {
+        return QString::number(p.x(), 'g', 9) + separator + QString::number(p.y(), 'g', 9) +
+               separator + QString::number(p.z(), 'g', 9);
+    };
+    QString bodyId = "World";
+    Eigen::Vector3d local = *world;
+    const auto scene = m_viewport->currentScene();
+    if (scene)
+        for (const scene::Body &b : scene->bodies)
+            if (QString::fromStdString(b.id) == m_viewport->cursorBody()) {
+                bodyId = m_viewport->cursorBody();
+                local = b.pose.orientation.conjugate() * (*world - b.pose.position);
+            }
+    QString text = "3D cursor: world (" + format(*world, ", ") + ")";
+    if (bodyId != "World")
+        text += "   " + bodyId + " (" + format(local, ", ") + ")";
+    statusBar()->showMessage(text);
+    QGuiApplication::clipboard()->setText(bodyId + " " + format(local, " "));
 }
 
 void MainWindow::openDialog()

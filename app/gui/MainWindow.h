@@ -20,6 +20,8 @@ class QComboBox;
 
 namespace gaitsym::gui {
 
+class PlotDock;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -43,6 +45,7 @@ public:
     int loadsCompleted() const { return m_loadsCompleted; }
     int loadsFailed() const { return m_loadsFailed; }
     QThread *workerThread() { return &m_thread; }
+    PlotDock *plotDock() const { return m_plot; }
 
 public slots:
     void runSimulation();
@@ -84,6 +87,11 @@ private:
     void loadEditorFromDisk();
     void fileChangedOnDisk(const QString &path);
     void openDialog();
+    // The Plot dock, fed by every snapshot.
+    void buildPlotDock();
+    // The 3D cursor's readout: the status bar and the clipboard.
+    void connectCursor();
+    void showCursor();
 
     QThread m_thread;
     SimulationWorker *m_worker = nullptr;
@@ -106,6 +114,7 @@ private:
     long long m_framesReceived = 0;
     int m_loadsCompleted = 0, m_loadsFailed = 0;
     int m_stride = 100;
+    PlotDock *m_plot = nullptr;
 };
 
 } // namespace gaitsym::gui

@@ -1,6 +1,10 @@
 // SimulationWorker: loading, stepping and snapshots off the GUI thread.
 #include "SimulationWorker.h"
 
+#include "model/joints/FloatingHingeJoint.h"
+#include "model/joints/HingeJoint.h"
+#include "model/muscles/Muscle.h"
+
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -95,6 +99,7 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
     m_ended = false;
     m_endReason.clear();
     m_stepsToGo = 0;
+    listQuantities();
 
     ModelInfo info;
     info.fileName = QString::fromStdString(m_description.fileName);
@@ -115,6 +120,8 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
     info.trackBody = QString::fromStdString(m_description.trackBodyID);
     info.stepSize = m_sim->stepSize();
     info.timeLimit = m_sim->timeLimit();
+    for (const Quantity &q : m_quantities)
+        info.quantities.push_back(q.name);
     emit loaded(info, items);
     publish();
     return true;
@@ -252,7 +259,42 @@ RunStatus SimulationWorker::status() const
     s.running = m_timer->isActive();
     s.ended = m_ended;
     s.endReason = m_endReason;
+    s.quantities.reserve(qsizetype(m_quantities.size()));
+    for (const Quantity &q : m_quantities)
+        s.quantities.push_back(q.value());
     return s;
+}
+
+void SimulationWorker::listQuantities()
+{
+    // Each reads the current simulation; rebuilt with every new simulation.
+    const Simulation *sim = m_sim.get();
+    m_quantities.clear();
+    m_quantities.push_back({"Fitness", [sim] { return sim->fitness(); }});
+    m_quantities.push_back({"Time (s)", [sim] { return sim->time(); }});
+    m_quantities.push_back({"Mechanical energy (J)", [sim] { return sim->mechanicalEnergy(); }});
+    m_quantities.push_back({"Metabolic energy (J)", [sim] { return sim->metabolicEnergy(); }});
+    for (const auto &b : sim->bodies()) {
+        const Body *body = b.get();
+        const QString id = QString::fromStdString(body->id());
+        for (int axis = 0; axis < 3; ++axis)
+            m_quantities.push_back({id + " " + QString("XYZ")[axis] + " (m)",
+                                    [body, axis] { return body->position()[axis]; }});
+    }
+    // The angle of the joints whose dump has one (radians, with StartAngleReference).
+    for (const auto &j : sim->joints()) {
+        const QString name = QString::fromStdString(j->id()) + " angle (rad)";
+        if (const auto *hinge = dynamic_cast<const HingeJoint *>(j.get()))
+            m_quantities.push_back({name, [hinge] { return hinge->angle(); }});
+        else if (const auto *floating = dynamic_cast<const FloatingHingeJoint *>(j.get()))
+            m_quantities.push_back({name, [floating] { return floating->angle(); }});
+    }
+    for (const auto &m : sim->muscles()) {
+        const Muscle *muscle = m.get();
+        const QString id = QString::fromStdString(muscle->id());
+        m_quantities.push_back({id + " tension (N)", [muscle] { return muscle->tension(); }});
+        m_quantities.push_back({id + " activation", [muscle] { return muscle->activation(); }});
+    }
 }
 
 void SimulationWorker::publish()

@@ -10,7 +10,9 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
+#include <vector>
 
 namespace gaitsym::gui {
 
@@ -30,6 +32,8 @@ struct RunStatus {
     bool running = false;
     bool ended = false;
     QString endReason;
+    // The plottable quantities at this snapshot, in ModelInfo::quantities' order.
+    QList<double> quantities;
 };
 
 // What a successful load tells the window.
@@ -39,6 +43,9 @@ struct ModelInfo {
     QStringList dumpable; // element IDs that -on accepts
     QString trackBody;    // INTERFACE TrackBodyID
     double stepSize = 0, timeLimit = 0;
+    // Names of what RunStatus::quantities holds (fitness, time, energies, body positions,
+    // hinge angles, muscle tensions and activations).
+    QStringList quantities;
 };
 
 class SimulationWorker : public QObject {
@@ -87,6 +94,7 @@ private:
     void publish();
     RunStatus status() const;
     bool stepOnce();
+    void listQuantities();
 
     ModelDescription m_description;
     QString m_graphicsRoot;
@@ -103,6 +111,12 @@ private:
     bool m_ended = false;
     QString m_endReason;
     QString m_trackBody;
+    // What the plot can show, read from m_sim at each snapshot.
+    struct Quantity {
+        QString name;
+        std::function<double()> value;
+    };
+    std::vector<Quantity> m_quantities;
 };
 
 QList<DiagnosticItem> toItems(const DiagnosticList &list);

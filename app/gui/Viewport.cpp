@@ -1,6 +1,7 @@
 // Viewport: QOpenGLWidget around the renderer.
 #include "Viewport.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
@@ -112,10 +113,19 @@ void Viewport::paintGL()
 void Viewport::mousePressEvent(QMouseEvent *event)
 {
     m_lastMouse = event->position().toPoint();
+    m_picking = event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier);
+    if (!m_picking)
+        return;
+    if (const auto pick = pickAt(event->position()))
+        placeCursor(pick->world, QString::fromStdString(pick->bodyId));
+    else
+        emit pickMissed();
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent *event)
 {
+    if (m_picking)
+        return;
     const QPoint p = event->position().toPoint();
     const QPoint d = p - m_lastMouse;
     m_lastMouse = p;
@@ -147,6 +157,57 @@ void Viewport::wheelEvent(QWheelEvent *event)
     m_camera.farClip = m_camera.distance * 100;
     emit cameraChanged();
     update();
+}
+
+std::optional<render::Pick> Viewport::pickAt(const QPointF &position) const
+{
+    if (!m_scene)
+        return std::nullopt;
+    // The picture is drawn in device pixels: the ray goes through the centre of the device
+    // pixel under the mouse, in the camera as drawn.
+    const qreal ratio = devicePixelRatioF();
+    const int w = int(std::lround(width() * ratio)), h = int(std::lround(height() * ratio));
+    const render::Ray ray = render::pixelRay(drawnCamera(), (position.x() + 0.5) * ratio,
+                                             (position.y() + 0.5) * ratio, w, h);
+    return render::pickBody(*m_scene, ray, m_style);
+}
+
+void Viewport::placeCursor(const Eigen::Vector3d &world, const QString &bodyId)
+{
+    m_style.cursorPosition = world;
+    m_cursorBody = bodyId;
+    emit cursorMoved();
+    update();
+}
+
+void Viewport::keyPressEvent(QKeyEvent *event)
+{
+    // GaitSym 2014: +Nudge along the axis, −Nudge with any modifier; S snaps to the grid.
+    const Eigen::Vector3d cursor = m_style.cursorPosition.value_or(Eigen::Vector3d::Zero());
+    const Qt::KeyboardModifiers any =
+        Qt::ShiftModifier | Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier;
+    const double step = (event->modifiers() & any) ? -m_nudge : m_nudge;
+    Eigen::Vector3d moved = cursor;
+    switch (event->key()) {
+    case Qt::Key_X:
+        moved.x() += step;
+        break;
+    case Qt::Key_Y:
+        moved.y() += step;
+        break;
+    case Qt::Key_Z:
+        moved.z() += step;
+        break;
+    case Qt::Key_S:
+        if (m_nudge > 0)
+            for (int i = 0; i < 3; ++i)
+                moved[i] = std::round(moved[i] / m_nudge) * m_nudge;
+        break;
+    default:
+        QOpenGLWidget::keyPressEvent(event);
+        return;
+    }
+    placeCursor(moved, m_cursorBody);
 }
 
 } // namespace gaitsym::gui

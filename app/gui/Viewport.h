@@ -1,9 +1,11 @@
 // Viewport: the OpenGL view of the main window. It draws the latest Scene snapshot with the
 // shared renderer, and turns the mouse into camera moves: left drag orbits, right drag pans,
-// the wheel zooms.
+// the wheel zooms. Shift + left click puts the 3D cursor on the body under the mouse; X, Y and Z
+// nudge it along the world axes (any modifier: backwards) and S snaps it to the nudge grid.
 #pragma once
 
 #include "Camera.h"
+#include "Picking.h"
 #include "RenderStyle.h"
 #include "Renderer.h"
 #include "scene/Scene.h"
@@ -35,8 +37,22 @@ public:
     // Aims the camera at the scene's bodies from the current direction.
     void frameScene();
 
+    // The 3D cursor (world coordinates), when placed, and the ID of the body last picked.
+    std::optional<Eigen::Vector3d> cursorPosition() const { return m_style.cursorPosition; }
+    const QString &cursorBody() const { return m_cursorBody; }
+    void placeCursor(const Eigen::Vector3d &world, const QString &bodyId);
+    // What Shift + click at this widget point would pick in the current scene.
+    std::optional<render::Pick> pickAt(const QPointF &position) const;
+    // The distance X, Y and Z move the cursor, and its grid for S (GaitSym 2014's Nudge).
+    double nudge() const { return m_nudge; }
+    void setNudge(double nudge) { m_nudge = nudge; }
+
 signals:
     void cameraChanged();
+    // The cursor was placed by a pick or moved by a key.
+    void cursorMoved();
+    // A Shift + click that met no body.
+    void pickMissed();
 
 protected:
     void initializeGL() override;
@@ -44,6 +60,7 @@ protected:
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
 
 private:
     void cleanup();
@@ -55,6 +72,9 @@ private:
     QString m_error;
     QPoint m_lastMouse;
     int m_framesDrawn = 0;
+    QString m_cursorBody;
+    double m_nudge = 0.005;
+    bool m_picking = false; // the press was a pick: no orbit until the next press
 };
 
 } // namespace gaitsym::gui

@@ -1,23 +1,30 @@
 // gaitsym-gui's window driven through its real widgets under Xvfb: opening, running, stepping,
 // restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
-// body, and the viewport's picture against the offscreen renderer's.
+// body, the viewport's picture against the offscreen renderer's, the 3D cursor and the live
+// plot.
 #include "MainWindow.h"
 #include "OffscreenRenderer.h"
+#include "PlotDock.h"
 
 #include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
 #include <QTimer>
+#include <QValueAxis>
 
 using namespace gaitsym;
 using namespace gaitsym::gui;
@@ -49,6 +56,56 @@ QString copyOf(const QTemporaryDir &dir, const QString &source, const QString &n
     QFile::copy(source, path);
     QFile(path).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     return path;
+}
+
+// A model of one body, "Box", with a 0.2 × 0.1 × 0.3 box mesh, at (0.3, 0.1, 0.5) turned 30°
+// about Y, without gravity or floor, written into the folder.
+QString writeBoxModel(const QTemporaryDir &dir)
+{
+    QFile obj(dir.filePath("box.obj"));
+    if (!obj.open(QIODevice::WriteOnly))
+        return {};
+    // Vertex index = 1 + x + 2y + 4z; faces anticlockwise seen from outside.
+    QByteArray text;
+    for (int i = 0; i < 8; ++i)
+        text += QByteArray("v ") + (i & 1 ? "0.1" : "-0.1") + (i & 2 ? " 0.05" : " -0.05") +
+                (i & 4 ? " 0.15" : " -0.15") + "\n";
+    text += "f 2 4 8 6\nf 1 5 7 3\nf 3 7 8 4\nf 1 2 6 5\nf 5 6 8 7\nf 1 3 4 2\n";
+    obj.write(text);
+    obj.close();
+    QFile model(dir.filePath("box.xml"));
+    if (!model.open(QIODevice::WriteOnly))
+        return {};
+    model.write(R"xml(<?xml version="1.0"?>
+<GAITSYMODE>
+<IOCONTROL OldStyleInputs="false"/>
+<GLOBAL GravityVector="0 0 0" IntegrationStepSize="1e-4" ERP="0.2" CFM="1e-10"
+        ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false"
+        BMR="0" TimeLimit="0" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
+        DistanceTravelledBodyID="Box" FitnessType="DistanceTravelled"/>
+<BODY ID="Box" Mass="1" MOI="0.02 0.02 0.02 0 0 0" Position="0.3 0.1 0.5"
+      Quaternion="0.965925826289068 0 0.258819045102521 0" LinearVelocity="0 0 0"
+      AngularVelocity="0 0 0" GraphicFile="box.obj"/>
+</GAITSYMODE>
+)xml");
+    return model.fileName();
+}
+
+// The world point of the box's front face (local y = −0.05, facing −Y) that the tests pick.
+const Eigen::Vector3d kBoxPosition(0.3, 0.1, 0.5);
+const Eigen::Quaterniond kBoxOrientation(0.965925826289068, 0, 0.258819045102521, 0);
+const Eigen::Vector3d kPickedLocal(0.03, -0.05, 0.04);
+
+// Parses the clipboard's "BodyID x y z".
+bool clipboardPoint(QString &bodyId, Eigen::Vector3d &point)
+{
+    const QStringList parts = QGuiApplication::clipboard()->text().split(' ');
+    if (parts.size() != 4)
+        return false;
+    bodyId = parts[0];
+    bool ok[3];
+    point = {parts[1].toDouble(&ok[0]), parts[2].toDouble(&ok[1]), parts[3].toDouble(&ok[2])};
+    return ok[0] && ok[1] && ok[2];
 }
 
 } // namespace
@@ -343,6 +400,211 @@ private slots:
                  qPrintable(QString("%1 of %2 pixels differ")
                                 .arg(differing)
                                 .arg(onScreen.width() * onScreen.height())));
+    }
+
+    // Shift + click at the pixel where the camera shows a known point of the box's front face:
+    // the 3D cursor goes there, the status bar gives it in world and body coordinates and
+    // the clipboard gets "Box x y z" in body coordinates. A pick lands within the pixel's
+    // half-diagonal (in device pixels) of the point, scaled to metres at the face's depth.
+    void shiftClickPutsTheCursorOnTheBody()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        const QString model = writeBoxModel(dir);
+        QVERIFY(!model.isEmpty());
+        QVERIFY(openAndWait(w, model));
+        Viewport *v = w.viewport();
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                const auto s = v->currentScene();
+                return s && s->bodies.size() == 1 && s->bodies[0].id == "Box" && s->bodies[0].mesh;
+            },
+            10000));
+        QTest::qWait(50);
+        render::Camera camera;
+        render::setRightView(camera); // the eye on −Y, looking along +Y
+        camera.target = kBoxPosition;
+        camera.distance = 1;
+        camera.fieldOfViewDegrees = 30;
+        camera.nearClip = 0.01;
+        camera.farClip = 100;
+        v->setCamera(camera);
+
+        const Eigen::Vector3d world = kBoxPosition + kBoxOrientation * kPickedLocal;
+        const double ratio = v->devicePixelRatioF();
+        const int width = int(std::lround(v->width() * ratio));
+        const int height = int(std::lround(v->height() * ratio));
+        const Eigen::Vector2d device = camera.project(world, width, height);
+        const QPoint click(int(std::floor(device.x() / ratio)),
+                           int(std::floor(device.y() / ratio)));
+        // The ray goes through the clicked pixel's centre: at most half a pixel (ratio device
+        // pixels) from the point along each picture axis.
+        const double depth =
+            (world - camera.eye()).dot((camera.target - camera.eye()).normalized());
+        const double metresPerPixel = 2 * depth * std::tan(15 * M_PI / 180) / height;
+        const double tolerance = std::sqrt(2.0) * 0.5 * ratio * metresPerPixel + 1e-6;
+
+        QGuiApplication::clipboard()->clear();
+        QTest::mouseClick(v, Qt::LeftButton, Qt::ShiftModifier, click);
+        QVERIFY(v->cursorPosition());
+        QCOMPARE(v->cursorBody(), QString("Box"));
+        QVERIFY2((*v->cursorPosition() - world).norm() < tolerance,
+                 qPrintable(QString("off by %1 m; tolerance %2 m")
+                                .arg((*v->cursorPosition() - world).norm())
+                                .arg(tolerance)));
+        // On the front face: world y = 0.1 − 0.05.
+        QVERIFY(std::abs(v->cursorPosition()->y() - 0.05) < 1e-6);
+
+        QString bodyId;
+        Eigen::Vector3d local;
+        QVERIFY2(clipboardPoint(bodyId, local), qPrintable(QGuiApplication::clipboard()->text()));
+        QCOMPARE(bodyId, QString("Box"));
+        QVERIFY((local - kPickedLocal).norm() < tolerance);
+        QVERIFY(std::abs(local.y() + 0.05) < 1e-6);
+        const Eigen::Vector3d expectedLocal =
+            kBoxOrientation.conjugate() * (*v->cursorPosition() - kBoxPosition);
+        QVERIFY((local - expectedLocal).norm() < 1e-8);
+        const QString message = w.statusBar()->currentMessage();
+        QVERIFY2(message.contains("world (") && message.contains("Box ("), qPrintable(message));
+        QVERIFY(message.contains(QString::number(v->cursorPosition()->x(), 'g', 9)));
+        QVERIFY(message.contains(QString::number(local.z(), 'g', 9)));
+
+        // A Shift + click on the background picks nothing and leaves the cursor.
+        const Eigen::Vector3d before = *v->cursorPosition();
+        const QString clipboard = QGuiApplication::clipboard()->text();
+        QTest::mouseClick(v, Qt::LeftButton, Qt::ShiftModifier, QPoint(4, 4));
+        QVERIFY(!v->pickAt(QPointF(4, 4)));
+        QCOMPARE(*v->cursorPosition(), before);
+        QCOMPARE(QGuiApplication::clipboard()->text(), clipboard);
+        QVERIFY(w.statusBar()->currentMessage().contains("nothing"));
+        // A plain click (an orbit) does not pick either.
+        QTest::mouseClick(v, Qt::LeftButton, {}, click);
+        QCOMPARE(*v->cursorPosition(), before);
+    }
+
+    // X, Y, Z move the cursor by +Nudge (0.005 m) along the world axes, with Shift by −Nudge;
+    // S snaps every coordinate to a multiple of Nudge. Each move rewrites the clipboard.
+    void keysNudgeAndSnapTheCursor()
+    {
+        MainWindow &w = *m_window;
+        Viewport *v = w.viewport();
+        QVERIFY(v->cursorPosition() && v->cursorBody() == "Box");
+        QCOMPARE(v->nudge(), 0.005);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        v->setFocus();
+        QVERIFY(QTest::qWaitFor([&] { return v->hasFocus(); }, 2000));
+        const Eigen::Vector3d start = *v->cursorPosition();
+        auto checkClipboard = [&] {
+            QString bodyId;
+            Eigen::Vector3d local;
+            QVERIFY(clipboardPoint(bodyId, local));
+            QCOMPARE(bodyId, QString("Box"));
+            const Eigen::Vector3d expected =
+                kBoxOrientation.conjugate() * (*v->cursorPosition() - kBoxPosition);
+            QVERIFY((local - expected).norm() < 1e-8);
+        };
+        QTest::keyClick(v, Qt::Key_X);
+        QVERIFY((*v->cursorPosition() - (start + Eigen::Vector3d(0.005, 0, 0))).norm() < 1e-15);
+        checkClipboard();
+        QTest::keyClick(v, Qt::Key_Y, Qt::ShiftModifier);
+        QVERIFY((*v->cursorPosition() - (start + Eigen::Vector3d(0.005, -0.005, 0))).norm() <
+                1e-15);
+        checkClipboard();
+        QTest::keyClick(v, Qt::Key_Z);
+        QTest::keyClick(v, Qt::Key_Z);
+        QTest::keyClick(v, Qt::Key_X, Qt::ControlModifier);
+        const Eigen::Vector3d moved = start + Eigen::Vector3d(0, -0.005, 0.01);
+        QVERIFY((*v->cursorPosition() - moved).norm() < 1e-15);
+        checkClipboard();
+        QTest::keyClick(v, Qt::Key_S);
+        for (int i = 0; i < 3; ++i) {
+            const double c = (*v->cursorPosition())[i];
+            QVERIFY(std::abs(c / 0.005 - std::round(c / 0.005)) < 1e-9);
+            QVERIFY(std::abs(c - moved[i]) <= 0.0025 + 1e-12);
+            QCOMPARE(c, std::round(moved[i] / 0.005) * 0.005);
+        }
+        checkClipboard();
+        QVERIFY(w.statusBar()->currentMessage().contains(
+            QString::number(v->cursorPosition()->y(), 'g', 9)));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
+    // The quantities of the hopper: fitness, time, energies, 5 bodies × X/Y/Z, the 5 hinge
+    // angles (4 Hinge, 1 FloatingHinge) and 8 muscles' tension and activation.
+    void plotListsTheModelsQuantities()
+    {
+        MainWindow &w = *m_window;
+        if (w.currentFile() != QFileInfo(kExample).absoluteFilePath())
+            QVERIFY(openAndWait(w, kExample));
+        const QStringList &q = w.modelInfo().quantities;
+        QCOMPARE(q.size(), 4 + 15 + 5 + 16);
+        for (const char *name :
+             {"Fitness", "Time (s)", "Mechanical energy (J)", "Metabolic energy (J)",
+              "Pelvis X (m)", "RightShank Z (m)", "LeftKnee angle (rad)", "PelvisWorld angle (rad)",
+              "LeftKneeExtensor tension (N)", "RightHipFlexor activation"})
+            QVERIFY2(q.contains(name), name);
+        QComboBox *box = w.plotDock()->quantityBox();
+        QCOMPARE(box->count(), q.size() + 1);
+        QCOMPARE(box->itemText(0), QString("(none)"));
+        QCOMPARE(w.lastStatus().quantities.size(), q.size());
+    }
+
+    // Pelvis Z chosen, then stepping: one point per snapshot received, the last one at the
+    // last status's time with the Pelvis's Z in the last scene; the axes hold every point.
+    // Another quantity, or a restart, clears the plot.
+    void plotGetsAPointPerSnapshot()
+    {
+        MainWindow &w = *m_window;
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
+        QTest::qWait(100);
+        PlotDock *plot = w.plotDock();
+        QComboBox *box = plot->quantityBox();
+        box->setCurrentIndex(box->findText("Pelvis Z (m)"));
+        QCOMPARE(box->currentText(), QString("Pelvis Z (m)"));
+        QCOMPARE(plot->series()->count(), 0);
+        const long long frames = w.framesReceived();
+        for (int i = 1; i <= 4; ++i) {
+            w.stepSimulation(250);
+            QVERIFY(waitForSteps(w, 250 * i));
+        }
+        QTest::qWait(100);
+        const long long received = w.framesReceived() - frames;
+        QVERIFY(received >= 4);
+        QCOMPARE(qsizetype(plot->series()->count()), qsizetype(received));
+        const QPointF last = plot->series()->at(plot->series()->count() - 1);
+        QCOMPARE(last.x(), w.lastStatus().time);
+        const auto scene = w.viewport()->currentScene();
+        const scene::Body *pelvis = nullptr;
+        for (const auto &b : scene->bodies)
+            if (b.id == "Pelvis")
+                pelvis = &b;
+        QVERIFY(pelvis);
+        QCOMPARE(last.y(), pelvis->pose.position.z());
+        for (const QPointF &p : plot->series()->points()) {
+            QVERIFY(p.x() >= plot->timeAxis()->min() && p.x() <= plot->timeAxis()->max());
+            QVERIFY(p.y() >= plot->valueAxis()->min() && p.y() <= plot->valueAxis()->max());
+        }
+        QVERIFY(plot->timeAxis()->max() == w.lastStatus().time);
+
+        // Fitness: cleared, then a point per snapshot again, the last the status's fitness.
+        box->setCurrentIndex(box->findText("Fitness"));
+        QCOMPARE(plot->series()->count(), 0);
+        const long long before = w.framesReceived();
+        w.stepSimulation(100);
+        QVERIFY(waitForSteps(w, 1100));
+        QTest::qWait(100);
+        QCOMPARE(qsizetype(plot->series()->count()), qsizetype(w.framesReceived() - before));
+        QCOMPARE(plot->series()->at(plot->series()->count() - 1).y(), w.lastStatus().fitness);
+
+        // A restart starts the plot again from the snapshot at t = 0, keeping the choice.
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
+        QTest::qWait(100);
+        QCOMPARE(box->currentText(), QString("Fitness"));
+        QCOMPARE(plot->series()->count(), 1);
+        QCOMPARE(plot->series()->at(0).x(), 0.0);
     }
 };
 

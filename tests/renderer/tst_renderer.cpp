@@ -342,6 +342,49 @@ private slots:
         QVERIFY(std::abs(std::sqrt(area / std::numbers::pi) - predicted) <= 2);
     }
 
+    // The 3D cursor: nothing without a position; with one, a white sphere of the cursor
+    // radius (0.005 m) there, seen on a black background as sphereDisc's disc.
+    void cursorIsAWhiteSphere()
+    {
+        RenderStyle style = bareStyle();
+        style.background = Colour::rgb(0, 0, 0);
+        const Camera camera = sideCamera(0.2, 30);
+        QImage image = draw(scene::Scene(), camera, style);
+        image.invertPixels();
+        QVERIFY(coverage(image).empty());
+        style.cursorPosition = Eigen::Vector3d(0.01, 0, 0);
+        QCOMPARE(style.cursorRadius, 0.005);
+        image = draw(scene::Scene(), camera, style);
+        // The same picture as a white, opaque sphere geom of that radius there.
+        scene::Scene sphere;
+        scene::Geom g;
+        g.shape = scene::GeomShape::Sphere;
+        g.radius = 0.005;
+        g.pose.position = *style.cursorPosition;
+        sphere.geoms.push_back(g);
+        RenderStyle white = style;
+        white.cursorPosition.reset();
+        white.geom = Colour::rgb(255, 255, 255);
+        QCOMPARE(differingPixels(image, draw(sphere, camera, white)), 0LL);
+        // Lit, it is far from black everywhere on its disc: f·r/√(d² − r²) pixels in radius.
+        long long count = 0;
+        double sumX = 0;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                if (std::max({qRed(image.pixel(x, y)), qGreen(image.pixel(x, y)),
+                              qBlue(image.pixel(x, y))}) > 24) {
+                    ++count;
+                    sumX += x + 0.5;
+                }
+        const double f = kHeight / 2.0 / std::tan(15 * std::numbers::pi / 180);
+        const double predicted = f * 0.005 / std::sqrt(0.2 * 0.2 - 0.005 * 0.005);
+        const double radius = std::sqrt(count / std::numbers::pi);
+        QVERIFY2(std::abs(radius - predicted) <= 2,
+                 qPrintable(QString("radius %1, predicted %2").arg(radius).arg(predicted)));
+        QVERIFY(std::abs(sumX / count -
+                         camera.project(*style.cursorPosition, kWidth, kHeight).x()) <= 1);
+    }
+
     // A mesh body's bounding box projects where the camera matrix says.
     void meshBoundingBox()
     {
