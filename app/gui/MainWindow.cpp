@@ -3,12 +3,14 @@
 
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
+#include "PlotDock.h"
 #include "XmlHighlighter.h"
 
 #include <assimp/version.h>
 
 #include <QAction>
 #include <QApplication>
+#include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -86,6 +88,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_thread.start();
     QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection, Q_ARG(int, m_stride));
     connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
+    buildPlotDock();
+    connectCursor();
 
     applyPreferences(Preferences::load());
     connect(m_viewport, &Viewport::cameraChanged, this, [this] {
@@ -229,7 +233,10 @@ void MainWindow::buildMenus()
                                  "Space: run / pause\nCtrl+T: one step\nCtrl+F: one display "
                                  "frame\nCtrl+Shift+R: restart\nCtrl+R: reload the file\n"
                                  "Ctrl+1/2/3: front, right, top view\nCtrl+0: frame the model\n"
-                                 "Left drag: orbit; right drag: pan; wheel: zoom");
+                                 "Left drag: orbit; right drag: pan; wheel: zoom\n"
+                                 "Shift+click: put the 3D cursor on a body (its coordinates go "
+                                 "to the clipboard)\nX, Y, Z: move the 3D cursor by +Nudge "
+                                 "(with Shift: -Nudge); S: snap it to the Nudge grid");
     });
     help->addAction("&About GaitSym", this, [this] {
         QMessageBox::about(
@@ -253,6 +260,49 @@ void MainWindow::buildMenus()
     m_follow->addItem("(none)");
     bar->addWidget(m_follow);
     connect(m_follow, &QComboBox::currentTextChanged, this, &MainWindow::setFollowBody);
+}
+
+void MainWindow::buildPlotDock()
+{
+    m_plot = new PlotDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, m_plot);
+    connect(this, &MainWindow::modelLoaded, m_plot,
+            [this] { m_plot->setQuantities(m_info.quantities); });
+    connect(this, &MainWindow::frameShown, m_plot, [this] { m_plot->addSample(m_lastStatus); });
+}
+
+void MainWindow::connectCursor()
+{
+    connect(m_viewport, &Viewport::cursorMoved, this, &MainWindow::showCursor);
+    connect(m_viewport, &Viewport::pickMissed, this,
+            [this] { statusBar()->showMessage("3D cursor: nothing there to pick", 3000); });
+}
+
+void MainWindow::showCursor()
+{
+    // World coordinates, and the picked body's (as it is now): the clipboard gets the string
+    // an attachment point or anchor needs, e.g. "Pelvis 0.1 0 -0.05".
+    const std::optional<Eigen::Vector3d> world = m_viewport->cursorPosition();
+    if (!world)
+        return;
+    auto format = [](const Eigen::Vector3d &p, const QString &separator) {
+        return QString::number(p.x(), 'g', 9) + separator + QString::number(p.y(), 'g', 9) +
+               separator + QString::number(p.z(), 'g', 9);
+    };
+    QString bodyId = "World";
+    Eigen::Vector3d local = *world;
+    const auto scene = m_viewport->currentScene();
+    if (scene)
+        for (const scene::Body &b : scene->bodies)
+            if (QString::fromStdString(b.id) == m_viewport->cursorBody()) {
+                bodyId = m_viewport->cursorBody();
+                local = b.pose.orientation.conjugate() * (*world - b.pose.position);
+            }
+    QString text = "3D cursor: world (" + format(*world, ", ") + ")";
+    if (bodyId != "World")
+        text += "   " + bodyId + " (" + format(local, ", ") + ")";
+    statusBar()->showMessage(text);
+    QGuiApplication::clipboard()->setText(bodyId + " " + format(local, " "));
 }
 
 void MainWindow::openDialog()
@@ -760,6 +810,8 @@ void MainWindow::applyPreferences(const Preferences &preferences)
     m_preferences.applyTo(m_viewport->style());
     m_viewport->camera().fieldOfViewDegrees = m_preferences.cameraFieldOfView;
     m_viewport->setPreferYUp(m_preferences.yUp);
+    m_viewport->style().cursorRadius = m_preferences.cursorRadius;
+    m_viewport->setNudge(m_preferences.nudge);
     m_stride = m_preferences.stride;
     if (m_worker)
         QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection,

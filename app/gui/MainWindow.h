@@ -21,6 +21,8 @@ class QComboBox;
 
 namespace gaitsym::gui {
 
+class PlotDock;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -67,6 +69,7 @@ public:
     void applyPreferences(const Preferences &preferences);
     // Version, and the libraries' versions (Help ▸ About).
     QString aboutText() const;
+    PlotDock *plotDock() const { return m_plot; }
 
 public slots:
     void runSimulation();
@@ -117,6 +120,11 @@ private:
     void outputDialog();
     void preferencesDialog();
     void timeLimitDialog();
+    // The Plot dock, fed by every snapshot.
+    void buildPlotDock();
+    // The 3D cursor's readout: the status bar and the clipboard.
+    void connectCursor();
+    void showCursor();
 
     QThread m_thread;
     SimulationWorker *m_worker = nullptr;
@@ -144,6 +152,7 @@ private:
     QAction *m_recordAction = nullptr;
     QStringList m_dumpIds;
     QString m_newModelFolder;
+    PlotDock *m_plot = nullptr;
 };
 
 } // namespace gaitsym::gui

@@ -39,6 +39,7 @@ Preferences Preferences::load()
     p.geomForceScale = s.value("GeomForceScale", p.geomForceScale).toDouble();
     p.strapRadius = s.value("StrapRadius", p.strapRadius).toDouble();
     p.cursorRadius = s.value("CursorRadius", p.cursorRadius).toDouble();
+    p.nudge = s.value("Nudge", p.nudge).toDouble();
     p.cameraFieldOfView = s.value("DefaultCameraFoV", p.cameraFieldOfView).toDouble();
     p.stride = std::max(1, s.value("MovieSkip", p.stride).toInt());
     p.recordFps = s.value("RecordFrameRate", p.recordFps).toDouble();
@@ -63,6 +64,7 @@ void Preferences::save() const
     s.setValue("GeomForceScale", geomForceScale);
     s.setValue("StrapRadius", strapRadius);
     s.setValue("CursorRadius", cursorRadius);
+    s.setValue("Nudge", nudge);
     s.setValue("DefaultCameraFoV", cameraFieldOfView);
     s.setValue("MovieSkip", stride);
     s.setValue("RecordFrameRate", recordFps);
@@ -153,6 +155,7 @@ void PreferencesDialog::fill()
     number("Contact force scale (m/N)", p.geomForceScale, 1, 7);
     number("Muscle radius (m)", p.strapRadius, 1, 4);
     number("3D cursor radius (m)", p.cursorRadius, 1, 4);
+    number("3D cursor nudge (m)", p.nudge, 1, 4);
     number("Field of view (degrees)", p.cameraFieldOfView, 170, 1);
     number("Recording frames per simulated second", p.recordFps, 10000, 1);
     auto integer = [&](const char *label, int &value, int min, int max) {

@@ -22,6 +22,7 @@ struct Preferences {
     double geomForceScale = 0.00001;
     double strapRadius = 0.005;    // StrapRadius
     double cursorRadius = 0.005;   // CursorRadius
+    double nudge = 0.005;          // Nudge: the 3D cursor's key step
     double cameraFieldOfView = 30; // DefaultCameraFoV (GaitSym 2014: 5)
     int stride = 100;              // MovieSkip: steps between displayed frames
     double recordFps = 30;         // frames per simulated second when recording

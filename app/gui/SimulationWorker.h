@@ -14,7 +14,9 @@
 #include <QStringList>
 #include <QTimer>
 
+#include <functional>
 #include <memory>
+#include <vector>
 
 namespace gaitsym::gui {
 
@@ -34,6 +36,8 @@ struct RunStatus {
     bool running = false;
     bool ended = false;
     QString endReason;
+    // The plottable quantities at this snapshot, in ModelInfo::quantities' order.
+    QList<double> quantities;
 };
 
 // What a successful load tells the window.
@@ -43,6 +47,9 @@ struct ModelInfo {
     QStringList dumpable; // element IDs that -on accepts
     QString trackBody;    // INTERFACE TrackBodyID
     double stepSize = 0, timeLimit = 0;
+    // Names of what RunStatus::quantities holds (fitness, time, energies, body positions,
+    // hinge angles, muscle tensions and activations).
+    QStringList quantities;
 };
 
 class SimulationWorker : public QObject {
@@ -107,6 +114,7 @@ private:
     void publish();
     RunStatus status() const;
     bool stepOnce();
+    void listQuantities();
 
     ModelDescription m_description;
     QString m_graphicsRoot;
@@ -138,6 +146,12 @@ private:
                         const render::RenderStyle &style);
     std::unique_ptr<Recording> m_recording;
     std::unique_ptr<render::OffscreenRenderer> m_offscreen;
+    // What the plot can show, read from m_sim at each snapshot.
+    struct Quantity {
+        QString name;
+        std::function<double()> value;
+    };
+    std::vector<Quantity> m_quantities;
 };
 
 QList<DiagnosticItem> toItems(const DiagnosticList &list);
