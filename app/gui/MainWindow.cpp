@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "ModelEditor.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "PlotDock.h"
@@ -134,7 +135,7 @@ void MainWindow::buildDocks()
     auto *panel = new QWidget(editorDock);
     auto *v = new QVBoxLayout(panel);
     v->setContentsMargins(2, 2, 2, 2);
-    m_editor = new QPlainTextEdit(panel);
+    m_editor = new ModelEditor(panel);
     m_editor->setLineWrapMode(QPlainTextEdit::NoWrap);
     m_editor->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     new XmlHighlighter(m_editor->document());
@@ -505,10 +506,7 @@ void MainWindow::diagnosticActivated(QListWidgetItem *item)
         if (f.open(QIODevice::ReadOnly))
             m_editor->setPlainText(QString::fromUtf8(f.read(64 << 20)));
     }
-    const QTextBlock block = m_editor->document()->findBlockByNumber(line - 1);
-    QTextCursor cursor(block);
-    m_editor->setTextCursor(cursor);
-    m_editor->centerCursor();
+    m_editor->goToLine(line);
     m_editor->setFocus();
 }
 

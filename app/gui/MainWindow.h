@@ -3,6 +3,7 @@
 // (SimulationWorker); this window only sends it requests and draws what it sends back.
 #pragma once
 
+#include "ModelEditor.h"
 #include "Preferences.h"
 #include "SimulationWorker.h"
 #include "Viewport.h"
@@ -38,7 +39,7 @@ public:
     // For tests and scripted use.
     Viewport *viewport() const { return m_viewport; }
     QListWidget *statusList() const { return m_status; }
-    QPlainTextEdit *editor() const { return m_editor; }
+    ModelEditor *editor() const { return m_editor; }
     QWidget *reloadBanner() const { return m_banner; }
     const RunStatus &lastStatus() const { return m_lastStatus; }
     const ModelInfo &modelInfo() const { return m_info; }
@@ -130,7 +131,7 @@ private:
     SimulationWorker *m_worker = nullptr;
     Viewport *m_viewport = nullptr;
     QListWidget *m_status = nullptr;
-    QPlainTextEdit *m_editor = nullptr;
+    ModelEditor *m_editor = nullptr;
     QWidget *m_banner = nullptr;
     QLabel *m_bannerText = nullptr;
     QLabel *m_readout = nullptr;

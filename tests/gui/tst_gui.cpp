@@ -216,6 +216,14 @@ private slots:
         QVERIFY(w.statusList()->item(1)->text().contains("does not exist"));
         QVERIFY(openAndWait(w, dir.path(), false));
         QVERIFY(w.statusList()->item(1)->text().contains("folder"));
+        // A file over the size limit (sparse: nothing is written) is refused without reading it.
+        QFile huge(dir.filePath("huge.xml"));
+        QVERIFY(huge.open(QIODevice::WriteOnly));
+        QVERIFY(huge.resize(300LL * 1024 * 1024));
+        huge.close();
+        QVERIFY(openAndWait(w, huge.fileName(), false));
+        QVERIFY2(w.statusList()->item(1)->text().contains("over the limit of"),
+                 qPrintable(w.statusList()->item(1)->text()));
     }
 
     // Loading happens on the simulation thread, and the GUI thread handles its events while a
@@ -293,6 +301,9 @@ private slots:
         const QRect rect = w.statusList()->visualItemRect(error);
         QTest::mouseClick(w.statusList()->viewport(), Qt::LeftButton, {}, rect.center());
         QCOMPARE(w.editor()->textCursor().blockNumber(), int(line));
+        // The gutter numbers the lines: wide enough for the last line's number.
+        QVERIFY(w.editor()->gutterWidth() >= w.editor()->fontMetrics().horizontalAdvance(
+                                                 QString::number(w.editor()->blockCount())));
         QVERIFY(openAndWait(w, kExample));
     }
 
