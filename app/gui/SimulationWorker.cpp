@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QSurfaceFormat>
 
 namespace gaitsym::gui {
 
@@ -23,6 +24,26 @@ QList<DiagnosticItem> toItems(const DiagnosticList &list)
         items.push_back(item);
     }
     return items;
+}
+
+void setDefaultSurfaceFormat()
+{
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setSamples(4);
+    QSurfaceFormat::setDefaultFormat(format);
+}
+
+void registerMetaTypes()
+{
+    qRegisterMetaType<DiagnosticItem>();
+    qRegisterMetaType<RunStatus>();
+    qRegisterMetaType<ModelInfo>();
+    qRegisterMetaType<std::shared_ptr<const scene::Scene>>();
+    qRegisterMetaType<render::Camera>();
+    qRegisterMetaType<render::RenderStyle>();
 }
 
 SimulationWorker::SimulationWorker(QObject *parent) : QObject(parent)

@@ -156,6 +156,11 @@ private:
 
 QList<DiagnosticItem> toItems(const DiagnosticList &list);
 
+// Before the QApplication: OpenGL 3.3 core with a depth buffer and 4× multisampling for every
+// window. After it: the types the simulation thread sends to the window.
+void setDefaultSurfaceFormat();
+void registerMetaTypes();
+
 } // namespace gaitsym::gui
 
 Q_DECLARE_METATYPE(gaitsym::gui::DiagnosticItem)

@@ -12,23 +12,13 @@
 
 int main(int argc, char **argv)
 {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setSamples(4);
-    QSurfaceFormat::setDefaultFormat(format);
+    gaitsym::gui::setDefaultSurfaceFormat();
 
     QApplication app(argc, argv);
     QApplication::setOrganizationName("GaitSym");
     QApplication::setApplicationName("gaitsym-gui");
     QApplication::setApplicationVersion(GAITSYM_VERSION);
-    qRegisterMetaType<gaitsym::gui::DiagnosticItem>();
-    qRegisterMetaType<gaitsym::gui::RunStatus>();
-    qRegisterMetaType<gaitsym::gui::ModelInfo>();
-    qRegisterMetaType<std::shared_ptr<const gaitsym::scene::Scene>>();
-    qRegisterMetaType<gaitsym::render::Camera>();
-    qRegisterMetaType<gaitsym::render::RenderStyle>();
+    gaitsym::gui::registerMetaTypes();
 
     QCommandLineParser parser;
     parser.setApplicationDescription("GaitSym: build, run and watch gait models");

@@ -18,20 +18,10 @@ using namespace gaitsym;
 
 int main(int argc, char **argv)
 {
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setSamples(4);
-    QSurfaceFormat::setDefaultFormat(format);
+    gui::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setOrganizationName("GaitSymBench");
-    qRegisterMetaType<gui::DiagnosticItem>();
-    qRegisterMetaType<gui::RunStatus>();
-    qRegisterMetaType<gui::ModelInfo>();
-    qRegisterMetaType<std::shared_ptr<const scene::Scene>>();
-    qRegisterMetaType<render::Camera>();
-    qRegisterMetaType<render::RenderStyle>();
+    gui::registerMetaTypes();
 
     QString model = GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
     QString csv;

@@ -2,6 +2,7 @@
 // restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
 // body, the viewport's picture against the offscreen renderer's, the 3D cursor and the live
 // plot.
+#include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
@@ -36,22 +37,6 @@ using namespace gaitsym::gui;
 namespace {
 
 const QString kExample = GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
-
-long long differingPixels(const QImage &a, const QImage &b, int threshold = 24)
-{
-    if (a.size() != b.size())
-        return a.width() * a.height();
-    long long n = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            if (std::abs(qRed(p) - qRed(q)) > threshold ||
-                std::abs(qGreen(p) - qGreen(q)) > threshold ||
-                std::abs(qBlue(p) - qBlue(q)) > threshold)
-                ++n;
-        }
-    return n;
-}
 
 QString copyOf(const QTemporaryDir &dir, const QString &source, const QString &name)
 {
@@ -585,8 +570,8 @@ private slots:
         const QImage drawn = offscreen->render(*v->currentScene(), v->drawnCamera(), v->style(),
                                                onScreen.width(), onScreen.height(), &error);
         QVERIFY2(!drawn.isNull(), error.c_str());
-        const long long differing = differingPixels(onScreen, drawn);
-        QVERIFY2(differing <= onScreen.width() * onScreen.height() / 500,
+        const long long differing = test::differingPixels(onScreen, drawn);
+        QVERIFY2(differing <= test::allowedDifferingPixels(onScreen),
                  qPrintable(QString("%1 of %2 pixels differ")
                                 .arg(differing)
                                 .arg(onScreen.width() * onScreen.height())));
@@ -804,21 +789,11 @@ int main(int argc, char **argv)
     QTemporaryDir settings;
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
     QStandardPaths::setTestModeEnabled(true);
-    QSurfaceFormat format;
-    format.setVersion(3, 3);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    format.setDepthBufferSize(24);
-    format.setSamples(4);
-    QSurfaceFormat::setDefaultFormat(format);
+    setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     QApplication::setOrganizationName("GaitSymTest");
     QApplication::setApplicationName("tst_gui");
-    qRegisterMetaType<DiagnosticItem>();
-    qRegisterMetaType<RunStatus>();
-    qRegisterMetaType<ModelInfo>();
-    qRegisterMetaType<std::shared_ptr<const scene::Scene>>();
-    qRegisterMetaType<render::Camera>();
-    qRegisterMetaType<render::RenderStyle>();
+    registerMetaTypes();
     TestGui test;
     return QTest::qExec(&test, argc, argv);
 }

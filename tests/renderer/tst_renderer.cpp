@@ -2,6 +2,7 @@
 // hand (a sphere's disc, a mesh's bounding box, the horizon), against the BODY mesh attributes'
 // documented effects, and against committed golden images.
 #include "Camera.h"
+#include "ImageCompare.h"
 #include "OffscreenRenderer.h"
 #include "TestModels.h"
 #include "scene/SceneBuilder.h"
@@ -53,23 +54,6 @@ Coverage coverage(const QImage &image)
                 c.sumY += y + 0.5;
             }
     return c;
-}
-
-// Pixels whose colour differs by more than `threshold` in some channel.
-long long differingPixels(const QImage &a, const QImage &b, int threshold = 24)
-{
-    if (a.size() != b.size())
-        return a.width() * a.height();
-    long long n = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
-            if (std::abs(qRed(p) - qRed(q)) > threshold ||
-                std::abs(qGreen(p) - qGreen(q)) > threshold ||
-                std::abs(qBlue(p) - qBlue(q)) > threshold)
-                ++n;
-        }
-    return n;
 }
 
 // Only what a test puts in the scene: no floor, axes or joints.
@@ -218,8 +202,8 @@ class TestRenderer : public QObject {
         QVERIFY2(!golden.isNull(), qPrintable("missing golden image " + path +
                                               " (GAITSYM_UPDATE_GOLDEN=1 writes it)"));
         golden = golden.convertToFormat(QImage::Format_RGB888);
-        const long long differing = differingPixels(image, golden);
-        const long long allowed = image.width() * image.height() / 500; // 0.2%
+        const long long differing = test::differingPixels(image, golden);
+        const long long allowed = test::allowedDifferingPixels(image);
         if (differing > allowed)
             image.save(QDir::temp().filePath("gaitsym-" + name));
         QVERIFY2(differing <= allowed,
@@ -365,7 +349,7 @@ private slots:
         RenderStyle white = style;
         white.cursorPosition.reset();
         white.geom = Colour::rgb(255, 255, 255);
-        QCOMPARE(differingPixels(image, draw(sphere, camera, white)), 0LL);
+        QCOMPARE(test::differingPixels(image, draw(sphere, camera, white)), 0LL);
         // Lit, it is far from black everywhere on its disc: f·r/√(d² − r²) pixels in radius.
         long long count = 0;
         double sumX = 0;
@@ -451,8 +435,8 @@ private slots:
         const QImage restored = image("GraphicFile=\"reversed.obj\" Clockwise=\"true\"");
         const QImage insideOut = image("GraphicFile=\"reversed.obj\"");
         QVERIFY(!original.isNull() && !restored.isNull() && !insideOut.isNull());
-        QCOMPARE(differingPixels(original, restored), 0LL);
-        QVERIFY(differingPixels(original, insideOut) > coverage(original).count / 10);
+        QCOMPARE(test::differingPixels(original, restored), 0LL);
+        QVERIFY(test::differingPixels(original, insideOut) > coverage(original).count / 10);
     }
 
     // BadMesh draws a one-sided mesh from both sides: a triangle facing away is culled without
