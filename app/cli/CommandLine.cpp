@@ -115,11 +115,45 @@ Options new in this version:
   --max-file-size BYTES     largest model file read (default 268435456)
   --max-elements N          most elements in a file (default 1000000)
   --max-numbers N           most numbers in one attribute (default 10000000)
+  --max-name-length BYTES   longest element or attribute name (default 256)
+  --max-id-length BYTES     longest ID or reference to an ID (default 256)
+  --max-value-length BYTES  longest attribute value (default 67108864)
+  --max-mesh-size BYTES     largest mesh file read for Density (default 536870912)
+  --max-mesh-vertices N     most vertices in a mesh file (default 10000000)
+  --max-mesh-triangles N    most triangles in a mesh file (default 20000000)
   --sanity-tolerance T      tolerance of the IOCONTROL left/right check (default 1e-9)
 
 Debug levels:
 )" + debugLevelTable();
 }
+
+namespace {
+
+// The input limit that option `name` sets, or nullptr when it is not a limit option.
+std::int64_t *inputLimit(CommandLineOptions &o, const std::string &name)
+{
+    if (name == "--max-file-size")
+        return &o.limits.maxFileBytes;
+    if (name == "--max-elements")
+        return &o.limits.maxElements;
+    if (name == "--max-numbers")
+        return &o.limits.maxNumbersPerAttribute;
+    if (name == "--max-name-length")
+        return &o.limits.maxNameLength;
+    if (name == "--max-id-length")
+        return &o.limits.maxIdLength;
+    if (name == "--max-value-length")
+        return &o.limits.maxValueLength;
+    if (name == "--max-mesh-size")
+        return &o.meshLimits.maxFileBytes;
+    if (name == "--max-mesh-vertices")
+        return &o.meshLimits.maxVertices;
+    if (name == "--max-mesh-triangles")
+        return &o.meshLimits.maxTriangles;
+    return nullptr;
+}
+
+} // namespace
 
 CommandLineResult parseCommandLine(const std::vector<std::string> &args)
 {
@@ -282,16 +316,12 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             if (!take("folder"))
                 return fail(a + " needs a folder");
             o.outputDirectory = value;
-        } else if (a == "--max-file-size" || a == "--max-elements" || a == "--max-numbers") {
+        } else if (std::int64_t *limit = inputLimit(o, a)) {
             double v = 0;
-            if (!take("n") || !number(v) || v < 1)
+            // Up to 2^62: the limits are 64-bit counts, and larger values are not limits.
+            if (!take("n") || !number(v) || v < 1 || v > 4.6e18)
                 return fail(a + " needs a positive whole number");
-            if (a == "--max-file-size")
-                o.limits.maxFileBytes = std::int64_t(v);
-            else if (a == "--max-elements")
-                o.limits.maxElements = std::int64_t(v);
-            else
-                o.limits.maxNumbersPerAttribute = std::int64_t(v);
+            *limit = std::int64_t(v);
         } else {
             return fail("unrecognised option \"" + a + "\"; try 'gaitsym --help'");
         }

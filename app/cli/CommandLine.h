@@ -40,6 +40,7 @@ struct CommandLineOptions {
     bool continueTime = false;
     std::string outputDirectory;
     ParseLimits limits;
+    MeshLimits meshLimits;
     int displaySkip = 1;
     std::string kinematicsOutput; // -K
     std::string kinematicsInput;  // -J

@@ -227,6 +227,7 @@ int main(int argc, char **argv)
 
     ParseOptions parseOptions;
     parseOptions.limits = o.limits;
+    parseOptions.meshLimits = o.meshLimits;
     parseOptions.newStyleInputs = o.newStyleInputs;
     parseOptions.graphicsRoot = o.graphicsRoot;
     parseOptions.sanityTolerance = o.sanityTolerance;

@@ -8,6 +8,7 @@
 #include <QXmlStreamReader>
 
 #include <algorithm>
+#include <functional>
 
 namespace gaitsym {
 
@@ -56,6 +57,77 @@ qsizetype findAttribute(const QString &text, qsizetype begin, qsizetype end, con
             return pos;
         pos += 1;
     }
+}
+
+// At most 40 bytes of a long name or value for a message, cut at a character boundary.
+std::string excerpt(const std::string &text)
+{
+    if (text.size() <= 40)
+        return text;
+    std::size_t cut = 32;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+        --cut;
+    return text.substr(0, cut) + "...";
+}
+
+bool endsWithId(const std::string &name)
+{
+    return name.size() >= 2 && (name[name.size() - 2] == 'I' || name[name.size() - 2] == 'i') &&
+           (name.back() == 'D' || name.back() == 'd');
+}
+
+// Checks the element's name and attributes against the length limits; reports the first one
+// over its limit and returns false.
+bool withinLengthLimits(const std::string &name, const QXmlStreamAttributes &attributes,
+                        const SourceLocation &where,
+                        const std::function<SourceLocation(const QString &)> &locate,
+                        const ParseLimits &limits, DiagnosticList &diagnostics)
+{
+    auto over = [](std::size_t length, std::int64_t limit, const char *what, const char *option) {
+        return "the " + std::string(what) + " is " + std::to_string(length) +
+               " bytes long, over the limit of " + std::to_string(limit) +
+               " bytes (raise it with " + option + ")";
+    };
+    if (std::int64_t(name.size()) > limits.maxNameLength) {
+        diagnostics.error(
+            where, excerpt(name), "", "",
+            over(name.size(), limits.maxNameLength, "element name", "--max-name-length"));
+        return false;
+    }
+    std::string id;
+    for (const QXmlStreamAttribute &a : attributes)
+        if (a.qualifiedName().compare(QLatin1String("ID"), Qt::CaseInsensitive) == 0)
+            id = a.value().toString().toStdString();
+    for (const QXmlStreamAttribute &a : attributes) {
+        const std::string attribute = a.qualifiedName().toString().toStdString();
+        // A UTF-16 code unit takes at most 3 bytes of UTF-8: most values need no conversion.
+        const std::int64_t shortest = std::min(limits.maxValueLength, limits.maxIdLength);
+        const std::size_t valueLength = a.value().size() * 3 <= shortest
+                                            ? std::size_t(a.value().size())
+                                            : std::size_t(a.value().toUtf8().size());
+        const std::string shownId = std::int64_t(id.size()) > limits.maxIdLength ? excerpt(id) : id;
+        if (std::int64_t(attribute.size()) > limits.maxNameLength) {
+            diagnostics.error(locate(a.qualifiedName().toString()), name, shownId,
+                              excerpt(attribute),
+                              over(attribute.size(), limits.maxNameLength, "attribute name",
+                                   "--max-name-length"));
+            return false;
+        }
+        if (std::int64_t(valueLength) > limits.maxValueLength) {
+            diagnostics.error(
+                locate(a.qualifiedName().toString()), name, shownId, attribute,
+                over(valueLength, limits.maxValueLength, "value", "--max-value-length"));
+            return false;
+        }
+        if (endsWithId(attribute) && std::int64_t(valueLength) > limits.maxIdLength) {
+            diagnostics.error(locate(a.qualifiedName().toString()), name, shownId, attribute,
+                              over(valueLength, limits.maxIdLength,
+                                   attribute.size() == 2 ? "ID" : "referenced ID",
+                                   "--max-id-length"));
+            return false;
+        }
+    }
+    return true;
 }
 
 } // namespace
@@ -111,6 +183,12 @@ XmlDocument readXmlText(const std::string &bytes, const std::string &fileName,
             SourceLocation where = lines.locate(fileName, begin);
             const std::string name = xml.name().toString().toStdString();
             open.emplace_back(name, where);
+            auto locateAttribute = [&](const QString &attribute) {
+                return lines.locate(fileName, findAttribute(text, begin, end, attribute));
+            };
+            if (!withinLengthLimits(name, xml.attributes(), where, locateAttribute, limits,
+                                    diagnostics))
+                return doc;
             if (depth > kMaxDepth) {
                 diagnostics.error(where, name, "", "",
                                   "elements are nested more than " + std::to_string(kMaxDepth) +

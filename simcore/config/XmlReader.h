@@ -9,11 +9,19 @@
 
 namespace gaitsym {
 
-// Input limits that protect against hostile or mistaken files; every one can be raised.
+// Input limits that protect against hostile or mistaken files; every one can be raised (from
+// the command line with --max-file-size, --max-elements, --max-numbers, --max-name-length,
+// --max-id-length and --max-value-length). Lengths are in bytes of UTF-8.
 struct ParseLimits {
     std::int64_t maxFileBytes = 256LL * 1024 * 1024;
     std::int64_t maxElements = 1000000;
     std::int64_t maxNumbersPerAttribute = 10000000;
+    // Element and attribute names.
+    std::int64_t maxNameLength = 256;
+    // The value of an ID attribute and of every attribute whose name ends in "ID" (references).
+    std::int64_t maxIdLength = 256;
+    // Any one attribute value: room for about 10 million short numbers.
+    std::int64_t maxValueLength = 64LL * 1024 * 1024;
 };
 
 struct XmlAttribute {

@@ -12,6 +12,7 @@ add_executable(tst_simcore
     tst_muscles.cpp
     tst_massproperties.cpp
     tst_sanity.cpp
+    tst_limits.cpp
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
 target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
