@@ -506,9 +506,15 @@ void Simulation::step()
     for (auto &d : m_drivers)
         if (Drivable *target = d->target())
             target->setActivation(d->value(m_time), h);
+    // A tension that is not finite is not handed to ODE, whose step would only fail on it
+    // somewhere inside: the world step is skipped and the muscle is named as the failure.
+    bool finiteTensions = true;
     for (Muscle *m : m_activeMuscles) {
         m->strap().calculate(h);
-        m->strap().applyTension(m->tension());
+        if (std::isfinite(m->tension()))
+            m->strap().applyTension(m->tension());
+        else
+            finiteTensions = false;
     }
 
     // Joints (stop torques from the previous step's feedback, motor angles).
@@ -521,9 +527,10 @@ void Simulation::step()
 
     const Clock::time_point worldStart = m_profiling ? Clock::now() : Clock::time_point();
     try {
-        if (m_global.stepType == StepType::QuickStep)
+        // Without finite tensions the abort check after the step names the muscle.
+        if (finiteTensions && m_global.stepType == StepType::QuickStep)
             dWorldQuickStep(m_world, h);
-        else
+        else if (finiteTensions)
             dWorldStep(m_world, h);
     } catch (const std::runtime_error &e) {
         if (m_odeError.empty())
@@ -678,6 +685,25 @@ std::string Simulation::firstNonFiniteElement() const
     for (const auto &m : m_muscles)
         if (!std::isfinite(m->tension()))
             return "MUSCLE " + m->id();
+    // Finite tensions can still give a power, or a sum of powers, that is not finite: the
+    // muscle named is the first whose power is not finite, or else the one with the largest
+    // power; without driven muscles only GLOBAL's BMR adds to the energy.
+    if (!std::isfinite(m_mechanicalEnergy) || !std::isfinite(m_metabolicEnergy)) {
+        const Muscle *named = nullptr;
+        double largest = -1;
+        for (const Muscle *m : m_activeMuscles) {
+            if (!m->driven())
+                continue;
+            const double mechanical = m->mechanicalPower(), metabolic = m->metabolicPower();
+            if (!std::isfinite(mechanical) || !std::isfinite(metabolic))
+                return "MUSCLE " + m->id();
+            if (std::max(std::abs(mechanical), std::abs(metabolic)) > largest) {
+                largest = std::max(std::abs(mechanical), std::abs(metabolic));
+                named = m;
+            }
+        }
+        return named ? "MUSCLE " + named->id() : std::string("GLOBAL");
+    }
     return std::string();
 }
 
@@ -727,6 +753,8 @@ bool Simulation::testForCatastrophe()
         return true;
     }
     m_lastFiniteFitness = fitness();
+    m_lastFiniteMechanicalEnergy = m_mechanicalEnergy;
+    m_lastFiniteMetabolicEnergy = m_metabolicEnergy;
     return false;
 }
 

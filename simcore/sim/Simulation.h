@@ -84,8 +84,18 @@ public:
     double fitness() const;
     // Problems opening output files found while building (kinematics output).
     const std::string &buildError() const { return m_buildError; }
-    double mechanicalEnergy() const { return m_mechanicalEnergy; }
-    double metabolicEnergy() const { return m_metabolicEnergy; }
+    // After a numerical failure, the energies (like the fitness) are those of the last step
+    // whose state was finite.
+    double mechanicalEnergy() const
+    {
+        return m_endKind == EndKind::NumericalFailure ? m_lastFiniteMechanicalEnergy
+                                                      : m_mechanicalEnergy;
+    }
+    double metabolicEnergy() const
+    {
+        return m_endKind == EndKind::NumericalFailure ? m_lastFiniteMetabolicEnergy
+                                                      : m_metabolicEnergy;
+    }
     EndKind endKind() const { return m_endKind; }
     const std::string &endReason() const { return m_endReason; }
     // Model-state files written during the run.
@@ -181,6 +191,7 @@ private:
     bool m_contactAbort = false;
     bool m_dataTargetAbort = false;
     double m_lastFiniteFitness = 0;
+    double m_lastFiniteMechanicalEnergy = 0, m_lastFiniteMetabolicEnergy = 0;
     // The first element whose state is not finite, or empty.
     std::string firstNonFiniteElement() const;
     double m_kinematicMatch = 0, m_kinematicMatchMiniMax = 0;
