@@ -75,6 +75,29 @@ double summaryValue(const QString &line, const QString &key)
     return i >= 0 && i + 1 < f.size() ? f[i + 1].toDouble() : NAN;
 }
 
+// The time and the element of a numerical failure's end reason ("End: numerical failure at t =
+// T in ELEMENT (...)"); the element is empty when the line has no such reason.
+struct NumericalFailure {
+    double time = NAN;
+    QString element;
+};
+
+NumericalFailure numericalFailure(const QString &summaryLine)
+{
+    NumericalFailure f;
+    const QString marker = "End: numerical failure at t = ";
+    const qsizetype at = summaryLine.indexOf(marker);
+    if (at < 0)
+        return f;
+    const QString rest = summaryLine.mid(at + marker.size());
+    f.time = rest.section(' ', 0, 0).toDouble();
+    const qsizetype in = rest.indexOf(" in ");
+    const qsizetype open = rest.indexOf(" (", in);
+    if (in >= 0 && open > in)
+        f.element = rest.mid(in + 4, open - in - 4);
+    return f;
+}
+
 const char *kModel = R"(<?xml version="1.0"?>
 <GAITSYMODE>
 <IOCONTROL OldStyleInputs="false"/>
@@ -182,6 +205,112 @@ private slots:
             QVERIFY(r.err.contains("--max-file-size"));
             QFile::remove(f.fileName());
         }
+    }
+
+    void lengthLimitsAreLocatedErrorsAndOptionsRaiseThem()
+    {
+        QTemporaryDir dir;
+        // An ID of 300 bytes: refused by default, read with --max-id-length 300.
+        const QString id(300, 'b');
+        const QString model = writeModel(
+            dir, QString(),
+            QString(
+                R"xml(<BODY ID="%1" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 2" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>)xml")
+                .arg(id));
+        const Run refused = gaitsym({"--check", "-c", model});
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY2(refused.err.contains(model + ":10:7: error: BODY \"" + id.left(32) +
+                                      "...\" attribute ID: the ID is 300 bytes long, over the "
+                                      "limit of 256 bytes (raise it with --max-id-length)"),
+                 qPrintable(refused.err));
+        QCOMPARE(gaitsym({"--check", "--max-id-length", "300", "-c", model}).exitCode, 0);
+        // Names: GLOBAL's attribute IntegrationStepSize is 19 bytes long.
+        const Run names = gaitsym({"--check", "--max-name-length", "18", "-c", model});
+        QCOMPARE(names.exitCode, 1);
+        QVERIFY2(names.err.contains(model + ":4:") &&
+                     names.err.contains("the attribute name is 19 bytes long, over the limit of 18 "
+                                        "bytes (raise it with --max-name-length)"),
+                 qPrintable(names.err));
+        // Values: IOCONTROL's OldStyleInputs="false" is the first value longer than 4 bytes.
+        const Run values =
+            gaitsym({"--check", "--max-value-length", "4", "--max-id-length", "300", "-c", model});
+        QCOMPARE(values.exitCode, 1);
+        QVERIFY2(values.err.contains(model +
+                                     ":3:12: error: IOCONTROL attribute OldStyleInputs: the "
+                                     "value is 5 bytes long, over the limit of 4 bytes "
+                                     "(raise it with --max-value-length)"),
+                 qPrintable(values.err));
+        for (const char *option :
+             {"--max-name-length", "--max-id-length", "--max-value-length", "--max-mesh-size",
+              "--max-mesh-vertices", "--max-mesh-triangles"}) {
+            const Run bad = gaitsym({option, "0"});
+            QCOMPARE(bad.exitCode, 1);
+            QVERIFY(bad.err.contains(QString(option) + " needs a positive whole number"));
+        }
+        // The default value limit, 64 MiB, with a value one byte longer.
+        {
+            QFile f(dir.filePath("long_value.xml"));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QString text = QString::fromUtf8(kModel);
+            text.replace("%GLOBAL%", QString()).replace("%EXTRA%", QString());
+            text.replace("<BODY ID=\"Bob\"", "<BODY ID=\"Bob\" Note=\"%NOTE%\"");
+            const QByteArray bytes = text.toUtf8();
+            const qsizetype at = bytes.indexOf("%NOTE%");
+            f.write(bytes.left(at));
+            f.write(QByteArray((64 << 20) + 1, 'x'));
+            f.write(bytes.mid(at + 6));
+            f.close();
+            const Run r = gaitsym({"--check", "-c", f.fileName()});
+            QCOMPARE(r.exitCode, 1);
+            QVERIFY2(r.err.contains(f.fileName() + ":7:") &&
+                         r.err.contains("BODY \"Bob\" attribute Note: the value is 67108865 bytes "
+                                        "long, over the limit of 67108864 bytes"),
+                     qPrintable(r.err.left(1000)));
+            const Run raised =
+                gaitsym({"--check", "--max-value-length", "67108865", "-c", f.fileName()});
+            QCOMPARE(raised.exitCode, 0); // Note is only an unknown attribute
+            QFile::remove(f.fileName());
+        }
+    }
+
+    void meshLimitsAreSetFromTheCommandLine()
+    {
+        // A unit cube (8 vertices, 12 triangles) gives a body its mass with Density.
+        QTemporaryDir dir;
+        {
+            QFile obj(dir.filePath("cube.obj"));
+            QVERIFY(obj.open(QIODevice::WriteOnly));
+            for (int i = 0; i < 8; ++i)
+                obj.write(QString("v %1 %2 %3\n")
+                              .arg(i & 1)
+                              .arg((i >> 1) & 1)
+                              .arg((i >> 2) & 1)
+                              .toUtf8());
+            obj.write("f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\n"
+                      "f 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n");
+        }
+        const QString model = writeModel(
+            dir, QString(),
+            R"xml(<BODY ID="Cube" GraphicFile="cube.obj" Density="1000" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>)xml");
+        QCOMPARE(gaitsym({"--check", "-c", model}).exitCode, 0);
+        const Run triangles = gaitsym({"--check", "--max-mesh-triangles", "11", "-c", model});
+        QCOMPARE(triangles.exitCode, 1);
+        QVERIFY2(triangles.err.contains(model + ":10:") &&
+                     triangles.err.contains("BODY \"Cube\" attribute GraphicFile") &&
+                     triangles.err.contains("more than the mesh limits of 10000000 vertices and "
+                                            "11 triangles"),
+                 qPrintable(triangles.err));
+        const Run vertices = gaitsym({"--check", "--max-mesh-vertices", "7", "-c", model});
+        QCOMPARE(vertices.exitCode, 1);
+        QVERIFY2(vertices.err.contains("more than the mesh limits of 7 vertices"),
+                 qPrintable(vertices.err));
+        const Run size = gaitsym({"--check", "--max-mesh-size", "10", "-c", model});
+        QCOMPARE(size.exitCode, 1);
+        QVERIFY2(size.err.contains("more than the mesh file limit of 10"), qPrintable(size.err));
+        QCOMPARE(gaitsym({"--check", "--max-mesh-triangles", "12", "--max-mesh-vertices", "8", "-c",
+                          model})
+                     .exitCode,
+                 0);
     }
 
     void helpAndVersionExitZero()
@@ -409,27 +538,88 @@ private slots:
         QVERIFY(o["targets"].isArray());
     }
 
-    void divergingSpringEndsInANumericalFailure()
+    void numericalFailureEndsTheRunCleanly_data()
     {
+        QTest::addColumn<QString>("global");
+        QTest::addColumn<QString>("extra");
+        QTest::addColumn<QString>("element");
+        QTest::addColumn<int>("steps");
+        // A huge muscle force: tensions that are not finite are caught before the world step,
+        // on the first step, and the muscle is named.
+        QTest::newRow("huge DampedSpring force")
+            << QString()
+            << QString(
+                   R"xml(<MUSCLE ID="Huge" Type="DampedSpring" Strap="TwoPoint" OriginBodyID="World" Origin="World -1 0 1" InsertionBodyID="Bob" Insertion="Bob 0 0 0" UnloadedLength="0.5" SpringConstant="1e300" Area="1e10" Damping="0"/>
+<DRIVER ID="On" Type="Fixed" TargetID="Huge" Value="1"/>)xml")
+            << "MUSCLE Huge" << 1;
+        QTest::newRow("huge MinettiAlexander force")
+            << QString()
+            << QString(
+                   R"xml(<MUSCLE ID="Huge" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="World" Origin="World -1 0 1" InsertionBodyID="Bob" Insertion="Bob 0 0 0" PCA="1e300" FibreLength="0.5" ForcePerUnitArea="1e300" VMaxFactor="8" ActivationK="0.17"/>
+<DRIVER ID="On" Type="Fixed" TargetID="Huge" Value="1"/>)xml")
+            << "MUSCLE Huge" << 1;
         // A spring far too stiff for its step size: the one-step tension lag makes each swing
-        // larger until the state is no longer finite. The run ends cleanly with the time, the
-        // element and the last finite score, instead of crashing or carrying on with NaNs.
+        // larger until the tension is no longer finite.
+        QTest::newRow("diverging stiff spring")
+            << QString()
+            << QString(
+                   R"xml(<MUSCLE ID="Spring" Type="DampedSpring" Strap="TwoPoint" OriginBodyID="World" Origin="World -1 0 1" InsertionBodyID="Bob" Insertion="Bob 0 0 0" UnloadedLength="0.5" SpringConstant="1e9" Area="1" Damping="0"/>
+<DRIVER ID="On" Type="Fixed" TargetID="Spring" Value="1"/>)xml")
+            << "MUSCLE Spring" << -1;
+        // An unstable world: with CFM 0 the slider and a hinge on the same body over-constrain
+        // it, ODE's system is singular and its step fails (with CFM 1e-10 the same model runs).
+        QTest::newRow("CFM 0 with redundant joints")
+            << QString("CFM=\"0\" ERP=\"1\"")
+            << QString(
+                   R"xml(<JOINT ID="Pin" Type="Hinge" Body1ID="Bob" Body2ID="World" HingeAnchor="World 0 0 1" HingeAxis="World 0 1 0"/>)xml")
+            << "ODE" << 1;
+    }
+
+    void numericalFailureEndsTheRunCleanly()
+    {
+        // The run ends with the reason, the time and the element, the normal exit code, the end
+        // line and a finite score and energies; ODE never aborts the process.
+        QFETCH(QString, global);
+        QFETCH(QString, extra);
+        QFETCH(QString, element);
+        QFETCH(int, steps);
         QTemporaryDir dir;
-        const QString model = writeModel(dir, QString(), R"(<MUSCLE ID="Spring" Type="DampedSpring" Strap="TwoPoint" OriginBodyID="World" Origin="World -1 0 1" InsertionBodyID="Bob" Insertion="Bob 0 0 0" UnloadedLength="0.5" SpringConstant="1e9" Area="1" Damping="0"/>
-<DRIVER ID="On" Type="Fixed" TargetID="Spring" Value="1"/>)");
+        QString model = writeModel(dir, QString(), extra);
+        if (!global.isEmpty()) {
+            QFile f(model);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QString text = QString::fromUtf8(f.readAll());
+            text.replace("ERP=\"0.2\" CFM=\"1e-10\"", global);
+            f.resize(0);
+            f.write(text.toUtf8());
+        }
         const Run r = gaitsym({"-c", model, "-s", "score.bin", "--summary", "s.json"}, dir.path());
-        QVERIFY(!r.crashed);
+        QVERIFY2(!r.crashed, qPrintable(r.err));
         QCOMPARE(r.exitCode, 0);
         const QString summary = lastSummaryLine(r.err);
-        QVERIFY2(summary.contains("End: numerical failure at t = "), qPrintable(r.err));
-        QVERIFY2(summary.contains(" in BODY Bob") || summary.contains(" in MUSCLE Spring") ||
-                     summary.contains(" in JOINT Bob") || summary.contains(" in ODE"),
-                 qPrintable(summary));
+        QVERIFY2(!summary.isEmpty(), qPrintable(r.err));
+        const NumericalFailure failure = numericalFailure(summary);
+        QVERIFY2(failure.element == element, qPrintable(summary));
+        // The reason line comes first, then the end line; both give the time of the last step.
+        QCOMPARE(failure.time, summaryValue(summary, "Time:"));
+        if (steps > 0)
+            QCOMPARE(summaryValue(summary, "Steps:"), double(steps));
         QVERIFY(summaryValue(summary, "Steps:") < stepsToPass(0.5, 1e-3));
+        QVERIFY2(r.err.contains("\nnumerical failure at t = ") ||
+                     r.err.startsWith("numerical failure at t = "),
+                 qPrintable(r.err));
+        QVERIFY(!r.err.contains("Aborted") && !r.err.contains("ODE INTERNAL ERROR"));
         QVERIFY(std::isfinite(summaryValue(summary, "Score:")));
+        QVERIFY2(std::isfinite(summaryValue(summary, "Energy:")), qPrintable(summary));
+        const double metabolic =
+            summary.section("Metabolic Energy: ", 1).section(' ', 0, 0).toDouble();
+        QVERIFY2(std::isfinite(metabolic), qPrintable(summary));
         QFile f(dir.filePath("s.json"));
         QVERIFY(f.open(QIODevice::ReadOnly));
-        QVERIFY(QJsonDocument::fromJson(f.readAll()).object()["numerical_failure"].toBool());
+        const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+        QVERIFY(o["numerical_failure"].toBool());
+        QVERIFY(o["end_reason"].toString().contains(" in " + element));
+        QVERIFY(QFile::exists(dir.filePath("score.bin")));
     }
 
     void interruptLeavesCompleteDumpsAndNoScore()
