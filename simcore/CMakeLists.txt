@@ -57,3 +57,9 @@ add_library(simcore STATIC
 )
 target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(simcore PUBLIC Qt6::Core Eigen3::Eigen PkgConfig::ODE assimp::assimp)
+
+# In the sanitizer build, the fuzz targets (tests/fuzz) need simcore's edge coverage for
+# libFuzzer's guidance. The instrumentation is inert in that build's other executables.
+if(GAITSYM_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    target_compile_options(simcore PRIVATE -fsanitize=fuzzer-no-link)
+endif()
