@@ -3,6 +3,8 @@
 
 #include "StringGrammar.h"
 
+#include <limits>
+
 namespace gaitsym {
 
 ElementReader::ElementReader(const XmlElement &element, DiagnosticList &diagnostics,
@@ -141,6 +143,14 @@ std::optional<int> ElementReader::integer(const std::string &attribute, Need nee
     auto v = number(attribute, need);
     if (!v)
         return std::nullopt;
+    // Outside int's range the conversion itself would be undefined, so it is tested first.
+    constexpr double lowest = std::numeric_limits<int>::min(),
+                     highest = std::numeric_limits<int>::max();
+    if (!(*v >= lowest && *v <= highest)) {
+        error(attribute, "expected a whole number from " + formatNumber(lowest) + " to " +
+                             formatNumber(highest) + ", found " + formatNumber(*v));
+        return std::nullopt;
+    }
     if (*v != double(int(*v))) {
         error(attribute, "expected a whole number, found " + formatNumber(*v));
         return std::nullopt;

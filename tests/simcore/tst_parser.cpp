@@ -144,6 +144,31 @@ private slots:
         QCOMPARE(d.diagnostics.errorCount(), 2);
     }
 
+    void wholeNumbersOutsideIntAreErrors()
+    {
+        // A fuzz finding: converting -1e12 to int was undefined behaviour, not an error.
+        const auto d =
+            parse(model(R"xml(<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1"
+ Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Pin" Type="Hinge" Body1ID="Ball" Body2ID="World" HingeAnchor="World 0 0 1"
+ HingeAxis="World 0 1 0" StopTorqueWindow="1e300"/>
+<MUSCLE ID="Flexor" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="World" Origin="0 0 2"
+ InsertionBodyID="Ball" Insertion="Ball 0 0 0" PCA="0.001" FibreLength="0.1" ForcePerUnitArea="300000"
+ VMaxFactor="8" ActivationK="0.17"/>
+<DRIVER ID="Drive" Type="StackedBoxCar" TargetID="Flexor" StackSize="-1e12" CycleTimes="1" Delays="0"
+ Widths="0.2" Heights="1"/>
+)xml"));
+        QVERIFY2(
+            contains(d, "test.xml:8:26: error: JOINT \"Pin\" attribute StopTorqueWindow: expected "
+                        "a whole number from -2147483648 to 2147483647, found 1e+300"),
+            d.diagnostics.formatAll().c_str());
+        QVERIFY2(contains(d,
+                          "test.xml:12:59: error: DRIVER \"Drive\" attribute StackSize: expected "
+                          "a whole number from -2147483648 to 2147483647, found -1e+12"),
+                 d.diagnostics.formatAll().c_str());
+        QCOMPARE(d.diagnostics.errorCount(), 2);
+    }
+
     void referencesMustPointBackwards()
     {
         const auto d = parse(model(R"(<JOINT ID="Pin" Type="Hinge" Body1ID="Ball" Body2ID="World"
