@@ -189,11 +189,12 @@ std::optional<Eigen::Vector3d> ParseContext::direction(ElementReader &reader,
     auto v = threeNumbers(reader, attribute, tokens, first);
     if (!v)
         return std::nullopt;
-    if (v->norm() < 1e-12) {
+    if (v->stableNorm() < 1e-12) {
         reader.error(attribute, "the axis has zero length: expected a direction");
         return std::nullopt;
     }
-    return (frame.orientation * *v).normalized();
+    // Stably: the plain norm of (0 1 1e308) overflows and would leave a zero axis.
+    return (frame.orientation * v->stableNormalized()).normalized();
 }
 
 std::optional<Eigen::Quaterniond> ParseContext::orientation(ElementReader &reader,

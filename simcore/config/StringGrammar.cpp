@@ -120,20 +120,22 @@ std::optional<Eigen::Quaterniond> parseQuaternionTokens(const std::vector<std::s
         }
         v[i] = *x;
     }
+    // Normalised stably: the plain norm of (1 0 0 1e308) overflows, and dividing by it would
+    // give the zero quaternion.
     if (angleAxis) {
         Eigen::Vector3d axis(v[1], v[2], v[3]);
-        if (axis.norm() == 0.0) {
+        if (axis.stableNorm() == 0.0) {
             problem = "the rotation axis has zero length";
             return std::nullopt;
         }
-        return Eigen::Quaterniond(Eigen::AngleAxisd(v[0], axis.normalized()));
+        return Eigen::Quaterniond(Eigen::AngleAxisd(v[0], axis.stableNormalized()));
     }
     Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
-    if (q.norm() == 0.0) {
+    if (q.coeffs().stableNorm() == 0.0) {
         problem = "the quaternion has zero length";
         return std::nullopt;
     }
-    q.normalize();
+    q.coeffs() = q.coeffs().stableNormalized();
     return q;
 }
 

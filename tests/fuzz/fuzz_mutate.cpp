@@ -9,12 +9,18 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     using namespace gaitsym;
     const std::string text = fuzz::mutatedModel(data, size);
+    // To see what a finding does: GAITSYM_FUZZ_PRINT_MODEL=1 fuzz_replay_mutate FILE.
+    static const bool print = std::getenv("GAITSYM_FUZZ_PRINT_MODEL") != nullptr;
+    if (print)
+        std::fprintf(stderr, "%s", text.c_str());
     ParseOptions options;
     options.limits.maxFileBytes = 1 << 20;
     options.limits.maxElements = 2000;

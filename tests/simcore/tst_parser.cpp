@@ -39,6 +39,32 @@ private slots:
         QVERIFY(!parseQuaternionTokens({"30d", "0", "0", "0"}, problem));
     }
 
+    void hugeAndTinyQuaternionsAndAxesAreNormalisedStably()
+    {
+        // A fuzz finding: the norm of (0.996 0 0.085 1e308) overflowed, the quaternion became
+        // zero and ODE failed an assertion while the body was built.
+        std::string problem;
+        auto huge = parseQuaternionTokens({"0.996", "0", "0.085", "1e308"}, problem);
+        QVERIFY(huge && huge->isApprox(Eigen::Quaterniond(0, 0, 0, 1), 1e-15));
+        auto tiny = parseQuaternionTokens({"1e-300", "1e-300", "0", "0"}, problem);
+        QVERIFY(tiny && tiny->isApprox(Eigen::Quaterniond(M_SQRT1_2, M_SQRT1_2, 0, 0), 1e-15));
+        auto axis = parseQuaternionTokens({"90d", "0", "1e-200", "1e308"}, problem);
+        QVERIFY(axis && axis->isApprox(Eigen::Quaterniond(M_SQRT1_2, 0, 0, M_SQRT1_2), 1e-15));
+        const std::string text =
+            model(R"xml(<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1"
+ Quaternion="World 0.996 0 0.085 1e308" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Pin" Type="Hinge" Body1ID="Ball" Body2ID="World" HingeAnchor="World 0 0 1"
+ HingeAxis="World 0 1e308 1e308"/>
+)xml");
+        const auto d = parse(text);
+        QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
+        QVERIFY(d.joints[0].axis.isApprox(Eigen::Vector3d(0, M_SQRT1_2, M_SQRT1_2), 1e-15));
+        auto sim = load(text);
+        QVERIFY(sim);
+        QCOMPARE(runToEnd(*sim, 10), 10LL);
+        QVERIFY(sim->bodies()[0]->orientation().isApprox(Eigen::Quaterniond(0, 0, 0, 1), 1e-12));
+    }
+
     void numbersAreStrict()
     {
         QCOMPARE(parseNumber("1e-4").value(), 1e-4);
