@@ -9,7 +9,11 @@
 #include "model/joints/SliderJoint.h"
 #include "model/joints/UniversalJoint.h"
 
+#include <QFile>
+
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace gaitsym;
 using namespace gaitsym::test;
@@ -93,6 +97,54 @@ private slots:
         // within a small overshoot of them.
         QVERIFY2(hi > 0.28 && hi < 0.32, qPrintable(QString::number(hi)));
         QVERIFY2(lo < -0.28 && lo > -0.32, qPrintable(QString::number(lo)));
+    }
+
+    void stopTorqueWindowIsAMovingMeanCostingMemoryOnlyForTheStepsRun()
+    {
+        // An arm resting on its hinge's high stop: gravity presses it there, so the stop holds a
+        // steady torque. A window of 1e8 steps used to be allocated whole (800 MB; 2e9 steps,
+        // 16 GB): now memory grows with the steps run. Steps before the start count as 0.
+        auto arm = [](const char *window) {
+            return model(std::string(R"xml(
+<BODY ID="Ball" Mass="2" MOI="0.01 0.02 0.02 0 0 0" Quaternion="1 0 0 0" Position="0.3 0 1"
+ LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Pivot" Type="Hinge" Body1ID="Ball" Body2ID="World" HingeAnchor="World 0 0 1"
+ HingeAxis="World 0 1 0" ParamLoStop="-1" ParamHiStop="0" LoStopTorqueLimit="-1e6"
+ HiStopTorqueLimit="1e6" StopTorqueWindow=")xml") +
+                         window + "\"/>\n");
+        };
+        auto residentKilobytes = [] {
+            QFile status("/proc/self/status");
+            if (!status.open(QIODevice::ReadOnly))
+                return 0LL;
+            for (const QByteArray &line : status.readAll().split('\n'))
+                if (line.startsWith("VmRSS:"))
+                    return line.mid(6).trimmed().split(' ')[0].toLongLong();
+            return 0LL;
+        };
+        for (const char *window : {"4", "100000000"}) {
+            const long long before = residentKilobytes();
+            auto sim = load(arm(window));
+            QVERIFY(sim);
+            auto *hinge = static_cast<HingeJoint *>(sim->joints()[0].get());
+            const double size = std::stod(window);
+            std::vector<double> torques;
+            for (int i = 0; i < 200; ++i) {
+                sim->step();
+                torques.push_back(hinge->axisTorque());
+                double sum = 0;
+                for (size_t k = torques.size() > size ? torques.size() - size_t(size) : 0;
+                     k < torques.size(); ++k)
+                    sum += torques[k];
+                QVERIFY(std::abs(hinge->meanAxisTorque() - sum / size) <=
+                        1e-12 * std::max(1.0, std::abs(sum / size)));
+            }
+            // The stop's torque balances gravity's 2 × 9.81 × 0.3 N m.
+            QVERIFY2(std::abs(std::abs(torques.back()) - 2 * 9.81 * 0.3) < 0.05,
+                     qPrintable(QString::number(torques.back())));
+            QVERIFY2(residentKilobytes() - before < 50000,
+                     qPrintable(QString("%1 kB").arg(residentKilobytes() - before)));
+        }
     }
 
     void hingeStopsAreRelativeToTheStartAngleReference()

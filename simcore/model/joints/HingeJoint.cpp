@@ -5,6 +5,7 @@
 #include "io/Columns.h"
 #include "model/OdeConvert.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gaitsym {
@@ -31,8 +32,13 @@ HingeJoint::HingeJoint(const JointDescription &d, Body *body1, Body *body2, dWor
     if (d.stop.erp)
         dJointSetHingeParam(m_joint, dParamStopERP, *d.stop.erp);
     dJointSetHingeParam(m_joint, dParamBounce, d.stop.bounce);
-    if (d.stopTorqueWindow > 1)
-        m_window.assign(size_t(d.stopTorqueWindow), 0.0);
+    // The window fills as the run goes, so a window of 2e9 steps costs memory only for the
+    // steps run (it used to be allocated whole: 16 GB from a few bytes of model file). Room
+    // for the first 65536 steps is taken now, so that short windows never allocate later.
+    if (d.stopTorqueWindow > 1) {
+        m_windowSize = size_t(d.stopTorqueWindow);
+        m_window.reserve(std::min<size_t>(m_windowSize, 65536));
+    }
     // The torque is only needed for a limit or the dump.
     m_limited = std::isfinite(d.loStopTorqueLimit) || std::isfinite(d.hiStopTorqueLimit);
 }
@@ -80,15 +86,21 @@ void HingeJoint::update(double time)
     dBodyID first = dJointGetBody(m_joint, 0);
     const Eigen::Vector3d com = first ? toEigen(dBodyGetPosition(first)) : Eigen::Vector3d::Zero();
     m_axisTorque = (t1 + (com - a).cross(f1)).dot(axis());
-    if (m_window.empty()) {
+    if (m_windowSize == 0) {
         m_meanAxisTorque = m_axisTorque;
         return;
     }
-    // Moving mean over the window, divided by the full window from the start (as in 2014).
-    m_windowSum += m_axisTorque - m_window[m_windowNext];
-    m_window[m_windowNext] = m_axisTorque;
-    m_windowNext = (m_windowNext + 1) % m_window.size();
-    m_meanAxisTorque = m_windowSum / double(m_window.size());
+    // Moving mean over the window, divided by the full window from the start (as in 2014: the
+    // steps before the start count as 0).
+    if (m_window.size() < m_windowSize) {
+        m_windowSum += m_axisTorque;
+        m_window.push_back(m_axisTorque);
+    } else {
+        m_windowSum += m_axisTorque - m_window[m_windowNext];
+        m_window[m_windowNext] = m_axisTorque;
+        m_windowNext = (m_windowNext + 1) % m_windowSize;
+    }
+    m_meanAxisTorque = m_windowSum / double(m_windowSize);
 }
 
 std::optional<std::string> HingeJoint::abortReason() const

@@ -22,11 +22,14 @@ public:
     double angle() const; // including StartAngleReference
     double angleRate() const;
     double axisTorque() const { return m_axisTorque; }
+    // The moving mean of axisTorque() over StopTorqueWindow steps, which the torque limits test.
+    double meanAxisTorque() const { return m_meanAxisTorque; }
 
 private:
     double m_axisTorque = 0;     // constraint torque about the axis at the last update
     double m_meanAxisTorque = 0; // its moving mean over StopTorqueWindow steps
-    std::vector<double> m_window;
+    size_t m_windowSize = 0;     // StopTorqueWindow when over 1, else 0
+    std::vector<double> m_window; // the last torques, up to m_windowSize of them
     size_t m_windowNext = 0;
     double m_windowSum = 0;
     bool m_limited = false;
