@@ -194,7 +194,7 @@ std::optional<Eigen::Vector3d> ParseContext::direction(ElementReader &reader,
         return std::nullopt;
     }
     // Stably: the plain norm of (0 1 1e308) overflows and would leave a zero axis.
-    return (frame.orientation * v->stableNormalized()).normalized();
+    return (frame.orientation * unitVector(*v)).normalized();
 }
 
 std::optional<Eigen::Quaterniond> ParseContext::orientation(ElementReader &reader,

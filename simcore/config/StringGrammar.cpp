@@ -128,15 +128,37 @@ std::optional<Eigen::Quaterniond> parseQuaternionTokens(const std::vector<std::s
             problem = "the rotation axis has zero length";
             return std::nullopt;
         }
-        return Eigen::Quaterniond(Eigen::AngleAxisd(v[0], axis.stableNormalized()));
+        return Eigen::Quaterniond(Eigen::AngleAxisd(v[0], unitVector(axis)));
     }
     Eigen::Quaterniond q(v[0], v[1], v[2], v[3]);
     if (q.coeffs().stableNorm() == 0.0) {
         problem = "the quaternion has zero length";
         return std::nullopt;
     }
-    q.coeffs() = q.coeffs().stableNormalized();
+    q.coeffs() = unitVector(Eigen::Vector4d(q.coeffs()));
     return q;
+}
+
+namespace {
+
+template <typename Vector> Vector unit(const Vector &v)
+{
+    const double length = v.norm();
+    if (length > 1e-150 && length < 1e150)
+        return v / length;
+    return v.stableNormalized();
+}
+
+} // namespace
+
+Eigen::Vector3d unitVector(const Eigen::Vector3d &v)
+{
+    return unit(v);
+}
+
+Eigen::Vector4d unitVector(const Eigen::Vector4d &v)
+{
+    return unit(v);
 }
 
 std::string formatNumber(double value)

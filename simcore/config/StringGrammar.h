@@ -28,6 +28,12 @@ std::optional<bool> parseBoolean(const std::string &text);
 std::optional<Eigen::Quaterniond> parseQuaternionTokens(const std::vector<std::string> &tokens,
                                                         std::string &problem);
 
+// v / |v| without overflow or underflow: exactly Eigen's normalized() where |v| is an ordinary
+// number (so results stay the same bit for bit), with the largest component divided out first
+// where |v|² would overflow or underflow. v must not be zero.
+Eigen::Vector3d unitVector(const Eigen::Vector3d &v);
+Eigen::Vector4d unitVector(const Eigen::Vector4d &v);
+
 std::string formatNumber(double value);                 // 12 significant digits, for messages
 std::string formatNumberExp(double value);              // %.17e, as model-state files use
 std::string formatVector(const Eigen::Vector3d &v);     // "x y z", as formatNumber
