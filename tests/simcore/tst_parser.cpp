@@ -39,6 +39,32 @@ private slots:
         QVERIFY(!parseQuaternionTokens({"30d", "0", "0", "0"}, problem));
     }
 
+    void hugeAndTinyQuaternionsAndAxesAreNormalisedStably()
+    {
+        // A fuzz finding: the norm of (0.996 0 0.085 1e308) overflowed, the quaternion became
+        // zero and ODE failed an assertion while the body was built.
+        std::string problem;
+        auto huge = parseQuaternionTokens({"0.996", "0", "0.085", "1e308"}, problem);
+        QVERIFY(huge && huge->isApprox(Eigen::Quaterniond(0, 0, 0, 1), 1e-15));
+        auto tiny = parseQuaternionTokens({"1e-300", "1e-300", "0", "0"}, problem);
+        QVERIFY(tiny && tiny->isApprox(Eigen::Quaterniond(M_SQRT1_2, M_SQRT1_2, 0, 0), 1e-15));
+        auto axis = parseQuaternionTokens({"90d", "0", "1e-200", "1e308"}, problem);
+        QVERIFY(axis && axis->isApprox(Eigen::Quaterniond(M_SQRT1_2, 0, 0, M_SQRT1_2), 1e-15));
+        const std::string text =
+            model(R"xml(<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1"
+ Quaternion="World 0.996 0 0.085 1e308" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Pin" Type="Hinge" Body1ID="Ball" Body2ID="World" HingeAnchor="World 0 0 1"
+ HingeAxis="World 0 1e308 1e308"/>
+)xml");
+        const auto d = parse(text);
+        QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
+        QVERIFY(d.joints[0].axis.isApprox(Eigen::Vector3d(0, M_SQRT1_2, M_SQRT1_2), 1e-15));
+        auto sim = load(text);
+        QVERIFY(sim);
+        QCOMPARE(runToEnd(*sim, 10), 10LL);
+        QVERIFY(sim->bodies()[0]->orientation().isApprox(Eigen::Quaterniond(0, 0, 0, 1), 1e-12));
+    }
+
     void numbersAreStrict()
     {
         QCOMPARE(parseNumber("1e-4").value(), 1e-4);
@@ -141,6 +167,31 @@ private slots:
                  d.diagnostics.formatAll().c_str());
         // Every problem is listed, not just the first.
         QVERIFY(contains(d, "test.xml:6:46: error: BODY \"Ball\" attribute AngularVelocity"));
+        QCOMPARE(d.diagnostics.errorCount(), 2);
+    }
+
+    void wholeNumbersOutsideIntAreErrors()
+    {
+        // A fuzz finding: converting -1e12 to int was undefined behaviour, not an error.
+        const auto d =
+            parse(model(R"xml(<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1"
+ Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Pin" Type="Hinge" Body1ID="Ball" Body2ID="World" HingeAnchor="World 0 0 1"
+ HingeAxis="World 0 1 0" StopTorqueWindow="1e300"/>
+<MUSCLE ID="Flexor" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="World" Origin="0 0 2"
+ InsertionBodyID="Ball" Insertion="Ball 0 0 0" PCA="0.001" FibreLength="0.1" ForcePerUnitArea="300000"
+ VMaxFactor="8" ActivationK="0.17"/>
+<DRIVER ID="Drive" Type="StackedBoxCar" TargetID="Flexor" StackSize="-1e12" CycleTimes="1" Delays="0"
+ Widths="0.2" Heights="1"/>
+)xml"));
+        QVERIFY2(
+            contains(d, "test.xml:8:26: error: JOINT \"Pin\" attribute StopTorqueWindow: expected "
+                        "a whole number from -2147483648 to 2147483647, found 1e+300"),
+            d.diagnostics.formatAll().c_str());
+        QVERIFY2(contains(d,
+                          "test.xml:12:59: error: DRIVER \"Drive\" attribute StackSize: expected "
+                          "a whole number from -2147483648 to 2147483647, found -1e+12"),
+                 d.diagnostics.formatAll().c_str());
         QCOMPARE(d.diagnostics.errorCount(), 2);
     }
 
