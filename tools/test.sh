@@ -38,18 +38,18 @@ ctest --test-dir build-asan --output-on-failure -j "$JOBS"
 phase "tests (clang, ASan+UBSan)"
 
 # The loader fuzz target, reproducibly: a fixed seed, the committed corpus (copied, so that
-# new inputs stay out of the tree) and a fixed number of runs (about 60 s on this machine; simcore
+# new inputs stay out of the tree) and a fixed number of runs (60 to 80 s on this machine; simcore
 # carries libFuzzer's coverage in this tree, so more inputs load and are simulated than
 # blind mutation reaches, and each run costs more).
 fuzz_work=$(mktemp -d)
 repo=$PWD
 cp -r tests/fuzz/corpus/loader "$fuzz_work/corpus"
-(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=20000 \
+(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=28000 \
     -max_len=65536 -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
     echo "fuzz_loader found a problem:"; tail -60 "$fuzz_work/fuzz.log"; exit 1; }
 grep -E "^Done|stat::number_of_executed_units" "$fuzz_work/fuzz.log" || true
 rm -rf "$fuzz_work"
-phase "fuzz (loader, 20000 runs)"
+phase "fuzz (loader, 28000 runs)"
 
 # The mutation fuzz target in the same way: valid models (tests/fuzz/seeds/ and the bundled
 # examples) mutated attribute by attribute and run for up to 300 steps (about 60 s here).

@@ -216,7 +216,13 @@ void MainWindow::buildMenus()
                               {"Reporters", &render::RenderStyle::showReporters},
                               {"Contacts", &render::RenderStyle::showContacts},
                               {"Floor", &render::RenderStyle::showFloor},
-                              {"Wireframe", &render::RenderStyle::wireframe}};
+                              {"Wireframe", &render::RenderStyle::wireframe},
+                              {"Muscle Forces", &render::RenderStyle::showMuscleForces},
+                              {"Contact Forces", &render::RenderStyle::showContactForces},
+                              {"Activation Colours", &render::RenderStyle::activationColours},
+                              {"Wrap Cylinders", &render::RenderStyle::showWrapCylinders},
+                              {"Body Axes", &render::RenderStyle::showBodyAxes},
+                              {"World Axes", &render::RenderStyle::showAxes}};
     for (const Toggle &t : toggles) {
         QAction *a = view->addAction(t.name);
         a->setCheckable(true);
@@ -604,6 +610,38 @@ void MainWindow::closeEvent(QCloseEvent *event)
     settings.setValue("MainWindowGeometry", saveGeometry());
     settings.setValue("MainWindowState", saveState());
     QMainWindow::closeEvent(event);
+}
+
+void MainWindow::saveDefaultView()
+{
+    const render::Camera &c = m_viewport->camera();
+    QSettings s;
+    s.setValue("DefaultCameraDistance", c.distance);
+    s.setValue("DefaultCameraFoV", c.fieldOfViewDegrees);
+    s.setValue("DefaultCameraAzimuth", c.azimuthDegrees);
+    s.setValue("DefaultCameraElevation", c.elevationDegrees);
+    s.setValue("DefaultCameraCOIX", c.target.x());
+    s.setValue("DefaultCameraCOIY", c.target.y());
+    s.setValue("DefaultCameraCOIZ", c.target.z());
+    s.setValue("DefaultTrackingOffset", c.trackingOffset);
+    statusBar()->showMessage("Saved the default view", 3000);
+}
+
+void MainWindow::loadDefaultView()
+{
+    render::Camera &c = m_viewport->camera();
+    QSettings s;
+    c.distance = s.value("DefaultCameraDistance", c.distance).toDouble();
+    c.fieldOfViewDegrees = s.value("DefaultCameraFoV", c.fieldOfViewDegrees).toDouble();
+    c.azimuthDegrees = s.value("DefaultCameraAzimuth", c.azimuthDegrees).toDouble();
+    c.elevationDegrees = s.value("DefaultCameraElevation", c.elevationDegrees).toDouble();
+    c.target = {s.value("DefaultCameraCOIX", c.target.x()).toDouble(),
+                s.value("DefaultCameraCOIY", c.target.y()).toDouble(),
+                s.value("DefaultCameraCOIZ", c.target.z()).toDouble()};
+    c.trackingOffset = s.value("DefaultTrackingOffset", c.trackingOffset).toDouble();
+    c.nearClip = c.distance / 100;
+    c.farClip = c.distance * 100;
+    m_viewport->update();
 }
 
 QString MainWindow::aboutText() const

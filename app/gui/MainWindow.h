@@ -90,6 +90,9 @@ public slots:
     void showFrontView();
     void showRightView();
     void showTopView();
+    // GaitSym 2014's Save/Load Default View: the camera kept in the settings.
+    void saveDefaultView();
+    void loadDefaultView();
 
 signals:
     void modelLoaded();

@@ -347,6 +347,24 @@ private slots:
         QCOMPARE(w.viewport()->camera().distance, 3.25);
     }
 
+    // Save Default View keeps the camera; Load Default View brings it back.
+    void defaultView()
+    {
+        MainWindow &w = *m_window;
+        render::Camera &c = w.viewport()->camera();
+        c.azimuthDegrees = 21;
+        c.distance = 4.5;
+        c.target = {0.5, 0.25, 0.75};
+        w.saveDefaultView();
+        c.azimuthDegrees = 80;
+        c.distance = 9;
+        c.target = {0, 0, 0};
+        w.loadDefaultView();
+        QCOMPARE(c.azimuthDegrees, 21.0);
+        QCOMPARE(c.distance, 4.5);
+        QVERIFY((c.target - Eigen::Vector3d(0.5, 0.25, 0.75)).norm() < 1e-12);
+    }
+
     // Front, right and top put the eye on +X, −Y and +Z of the target.
     void viewsPutTheCameraWhereTheySay()
     {
