@@ -6,7 +6,7 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
     build-essential cmake ninja-build pkg-config git
-    qt6-base-dev qt6-charts-dev libgl-dev libode-dev libeigen3-dev libassimp-dev zlib1g-dev
+    qt6-base-dev libqt6opengl6-dev qt6-charts-dev libgl-dev libode-dev libeigen3-dev libassimp-dev zlib1g-dev
     libosmesa6-dev xvfb xauth
     clang libclang-rt-14-dev llvm-14 python3
 )
