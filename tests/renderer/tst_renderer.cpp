@@ -462,6 +462,32 @@ private slots:
                  qPrintable(QString("%1 pixels, predicted %2").arg(both).arg(0.18 * f * f / 9)));
     }
 
+    // VerticesAsSpheresRadius draws each vertex as a sphere instead of the faces: four far-apart
+    // vertices make four discs of the radius the camera predicts, f·r/√(d² − r²) each.
+    void verticesAsSpheres()
+    {
+        QTemporaryDir dir;
+        QFile points(dir.filePath("points.obj"));
+        QVERIFY(points.open(QIODevice::WriteOnly));
+        points.write("v -0.6 0 -0.4\nv 0.6 0 -0.4\nv -0.6 0 0.4\nv 0.6 0 0.4\nf 1 2 4\nf 1 4 3\n");
+        points.close();
+        const double r = 0.05, d = 5;
+        auto loaded =
+            loadModel(dir, bodyElement("Dots", "0 0 0",
+                                       "GraphicFile=\"points.obj\" "
+                                       "VerticesAsSpheresRadius=\"0.05\" BadMesh=\"true\""));
+        QVERIFY(loaded);
+        const Coverage c = coverage(draw(loaded->builder->build(), sideCamera(d, 30)));
+        const double f = kHeight / 2.0 / std::tan(15 * std::numbers::pi / 180);
+        const double rho = f * r / std::sqrt(d * d - r * r);
+        const double predicted = 4 * std::numbers::pi * rho * rho;
+        QVERIFY2(std::abs(c.count - predicted) < 0.15 * predicted,
+                 qPrintable(QString("%1 pixels, predicted %2").arg(c.count).arg(predicted)));
+        // The faces themselves are not drawn: the middle of the quad is background.
+        QVERIFY(
+            !covered(draw(loaded->builder->build(), sideCamera(d, 30)), kWidth / 2, kHeight / 2));
+    }
+
     // Scale (three values) stretches the mesh about the body origin, then Offset moves it in
     // the body frame: a unit cube with Scale="2 1 0.5" Offset="0.3 0 0.1" spans x in
     // [-0.7, 1.3], y in [-0.5, 0.5], z in [-0.15, 0.35] about the COM.
