@@ -44,20 +44,20 @@ phase "tests (clang, ASan+UBSan)"
 fuzz_work=$(mktemp -d)
 repo=$PWD
 cp -r tests/fuzz/corpus/loader "$fuzz_work/corpus"
-(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=28000 \
+(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=32000 \
     -max_len=65536 -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
     echo "fuzz_loader found a problem:"; tail -60 "$fuzz_work/fuzz.log"; exit 1; }
 grep -E "^Done|stat::number_of_executed_units" "$fuzz_work/fuzz.log" || true
 rm -rf "$fuzz_work"
-phase "fuzz (loader, 28000 runs)"
+phase "fuzz (loader, 32000 runs)"
 
 # The mutation fuzz target in the same way: valid models (tests/fuzz/seeds/ and the bundled
 # examples) mutated attribute by attribute and run for up to 300 steps (about 60 s here).
 fuzz_work=$(mktemp -d)
 cp -r tests/fuzz/corpus/mutate "$fuzz_work/corpus"
-(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_mutate" -seed=1 -runs=1000 \
+(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_mutate" -seed=1 -runs=1100 \
     -max_len=4096 -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
     echo "fuzz_mutate found a problem:"; tail -60 "$fuzz_work/fuzz.log"; exit 1; }
 grep -E "^Done|stat::number_of_executed_units" "$fuzz_work/fuzz.log" || true
 rm -rf "$fuzz_work"
-phase "fuzz (mutate, 1000 runs)"
+phase "fuzz (mutate, 1100 runs)"

@@ -27,8 +27,8 @@ CylinderWrapStrap::CylinderWrapStrap(std::string id, StrapAttachment origin,
 bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r,
                              Wrap &out)
 {
-    const double d1 = std::hypot(o.x(), o.y());
-    const double d2 = std::hypot(i.x(), i.y());
+    const double d1 = std::sqrt(o.x() * o.x() + o.y() * o.y());
+    const double d2 = std::sqrt(i.x() * i.x() + i.y() * i.y());
     if (d1 <= r || d2 <= r)
         return false;
     // Tangent points: the direction to each end turned by φ = acos(r / d), anticlockwise for
