@@ -138,6 +138,7 @@ std::unique_ptr<FrameOutput> FrameOutput::start(Simulation &simulation, const Fr
     const double limit = simulation.timeLimit();
     if (!options.framesFolder.empty() && limit > 0)
         out->m_framesExpected = (long long)(std::floor(limit * options.fps + 1e-9)) + 1;
+    out->m_clock.fps = options.fps;
     out->m_snapshotDone.assign(options.snapshots.size(), false);
 
     if (!options.movieFile.empty() &&
@@ -163,12 +164,12 @@ bool FrameOutput::update(std::string &error)
             image = draw(error);
         return image->isNull() ? nullptr : &*image;
     };
-    while (streaming && t >= double(m_nextFrame) / m_options.fps - 0.5 * h) {
+    while (streaming && m_clock.due(t, h)) {
         const QImage *frame = current();
         if (!frame)
             return false;
         if (!m_options.framesFolder.empty()) {
-            const std::string path = m_options.framesFolder + "/" + frameFileName(m_nextFrame);
+            const std::string path = m_options.framesFolder + "/" + frameFileName(m_clock.next);
             std::string message;
             if (!render::writePng(*frame, path, message)) {
                 error = "cannot write the frame " + path + ": " + message;
@@ -177,7 +178,7 @@ bool FrameOutput::update(std::string &error)
         }
         if (m_movie.active() && !m_movie.addFrame(*frame, error))
             return false;
-        ++m_nextFrame;
+        ++m_clock.next;
         ++m_framesWritten;
         if (m_progress && m_framesExpected > 0)
             std::fprintf(stderr, "\rgaitsym: frame %d of %lld (t = %.3f s)", m_framesWritten,

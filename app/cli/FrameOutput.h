@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Camera.h"
+#include "FrameClock.h"
 #include "FrameOptions.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
@@ -54,7 +55,7 @@ private:
     std::unique_ptr<render::OffscreenRenderer> m_renderer;
     render::Camera m_camera;
     render::RenderStyle m_style;
-    long long m_nextFrame = 0;
+    render::FrameClock m_clock;
     long long m_framesExpected = 0;
     int m_framesWritten = 0;
     std::vector<bool> m_snapshotDone;

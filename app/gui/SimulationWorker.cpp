@@ -243,7 +243,7 @@ bool SimulationWorker::beginRecording(double fps, int width, int height,
         }
     }
     m_recording = std::make_unique<Recording>();
-    m_recording->fps = fps;
+    m_recording->clock.fps = fps;
     m_recording->width = width;
     m_recording->height = height;
     m_recording->camera = camera;
@@ -310,7 +310,7 @@ void SimulationWorker::recordIfDue()
 {
     Recording &r = *m_recording;
     const double t = m_sim->time() - r.startTime;
-    if (t < double(r.next) / r.fps - 0.5 * m_sim->stepSize())
+    if (!r.clock.due(t, m_sim->stepSize()))
         return;
     const scene::Scene s = m_builder->build();
     std::string error;
@@ -324,7 +324,7 @@ void SimulationWorker::recordIfDue()
     // Every frame time this step reached gets its file (a step longer than a frame repeats
     // the picture), so the count matches the simulated time, as with --frames.
     QString path;
-    while (t >= double(r.next) / r.fps - 0.5 * m_sim->stepSize()) {
+    while (r.clock.due(t, m_sim->stepSize())) {
         if (r.movie) {
             if (!r.movie->addFrame(image, error)) {
                 emit message(QString::fromStdString("Recording stopped: " + error));
@@ -332,19 +332,19 @@ void SimulationWorker::recordIfDue()
                 return;
             }
             path = r.folder;
-            ++r.next;
+            ++r.clock.next;
             ++r.written;
             continue;
         }
         char name[64];
-        std::snprintf(name, sizeof name, "/frame%06lld.png", r.next);
+        std::snprintf(name, sizeof name, "/frame%06lld.png", r.clock.next);
         path = r.folder + name;
         if (!render::writePng(image, path.toStdString(), error)) {
             emit message(QString::fromStdString("Recording stopped: " + error));
             m_recording.reset();
             return;
         }
-        ++r.next;
+        ++r.clock.next;
         ++r.written;
     }
     emit recorded(r.written, path);

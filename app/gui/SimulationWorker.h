@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Camera.h"
+#include "FrameClock.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "RenderStyle.h"
@@ -134,9 +135,9 @@ private:
     void recordIfDue();
     struct Recording {
         QString folder;
-        double fps = 30, startTime = 0;
+        double startTime = 0;
         int width = 1280, height = 720;
-        long long next = 0;
+        render::FrameClock clock;
         int written = 0;
         render::Camera camera;
         render::RenderStyle style;
