@@ -152,14 +152,19 @@ private slots:
     // Run, pause, one step: exactly one more step.
     void pauseThenStepOnce()
     {
+        // From the start, and paused as soon as it runs: a fast machine running flat out
+        // would otherwise reach the hopper's 3 s time limit before the pause arrives.
         MainWindow &w = *m_window;
+        w.restartSimulation();
+        QVERIFY(waitForSteps(w, 0));
         w.runSimulation();
-        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().running; }, 10000));
-        QTest::qWait(100);
+        QVERIFY(QTest::qWaitFor(
+            [&] { return w.lastStatus().running && w.lastStatus().steps > 0; }, 10000));
         w.pauseSimulation();
         QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 10000));
+        QVERIFY2(!w.lastStatus().ended, qPrintable(w.lastStatus().endReason));
         const long long before = w.lastStatus().steps;
-        QVERIFY(before > 1000);
+        QVERIFY(before > 0);
         w.stepSimulation(1);
         QVERIFY(waitForSteps(w, before + 1));
         QTest::qWait(200);
