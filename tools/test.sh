@@ -44,12 +44,12 @@ phase "tests (clang, ASan+UBSan)"
 fuzz_work=$(mktemp -d)
 repo=$PWD
 cp -r tests/fuzz/corpus/loader "$fuzz_work/corpus"
-(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=32000 \
+(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=42000 \
     -max_len=65536 -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
     echo "fuzz_loader found a problem:"; tail -60 "$fuzz_work/fuzz.log"; exit 1; }
 grep -E "^Done|stat::number_of_executed_units" "$fuzz_work/fuzz.log" || true
 rm -rf "$fuzz_work"
-phase "fuzz (loader, 32000 runs)"
+phase "fuzz (loader, 42000 runs)"
 
 # The mutation fuzz target in the same way: valid models (tests/fuzz/seeds/ and the bundled
 # examples) mutated attribute by attribute and run for up to 300 steps (about 60 s here).
