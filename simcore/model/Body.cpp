@@ -43,14 +43,19 @@ Eigen::Quaterniond Body::orientation() const
 {
     return quaternionFromOde(dBodyGetQuaternion(m_body));
 }
+Eigen::Matrix3d Body::rotation() const { return rotationFromOde(dBodyGetRotation(m_body)); }
 Eigen::Vector3d Body::linearVelocity() const { return toEigen(dBodyGetLinearVel(m_body)); }
 Eigen::Vector3d Body::angularVelocity() const { return toEigen(dBodyGetAngularVel(m_body)); }
 
 Eigen::Vector3d Body::pointToWorld(const Eigen::Vector3d &local) const
 {
-    dVector3 out;
-    dBodyGetRelPointPos(m_body, local.x(), local.y(), local.z(), out);
-    return toEigen(out);
+    // dBodyGetRelPointPos's arithmetic in its order (R local, then + position), done here:
+    // reading back the three doubles ODE stores one by one into a dVector3 stalls the load
+    // that follows (store forwarding), which made this a tenth of a strap's cost.
+    const dReal *r = dBodyGetRotation(m_body), *p = dBodyGetPosition(m_body);
+    const double x = local.x(), y = local.y(), z = local.z();
+    return {r[0] * x + r[1] * y + r[2] * z + p[0], r[4] * x + r[5] * y + r[6] * z + p[1],
+            r[8] * x + r[9] * y + r[10] * z + p[2]};
 }
 
 Eigen::Vector3d Body::pointToLocal(const Eigen::Vector3d &world) const

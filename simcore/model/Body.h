@@ -22,6 +22,8 @@ public:
 
     Eigen::Vector3d position() const;
     Eigen::Quaterniond orientation() const;
+    // The body-to-world rotation as ODE keeps it (computed from the quaternion each step).
+    Eigen::Matrix3d rotation() const;
     Eigen::Vector3d linearVelocity() const;
     Eigen::Vector3d angularVelocity() const;
     Eigen::Vector3d pointToWorld(const Eigen::Vector3d &local) const;

@@ -11,6 +11,13 @@ inline Eigen::Quaterniond quaternionFromOde(const dReal *q)
 {
     return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
 }
+// ODE's rotation matrices are 3 × 4, row-major (the fourth column is padding).
+inline Eigen::Matrix3d rotationFromOde(const dReal *r)
+{
+    Eigen::Matrix3d m;
+    m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+    return m;
+}
 inline void toOde(const Eigen::Quaterniond &q, dQuaternion out)
 {
     out[0] = q.w();

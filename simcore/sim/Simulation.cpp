@@ -403,17 +403,17 @@ void Simulation::collide(dGeomID o1, dGeomID o2)
 {
     dBodyID b1 = dGeomGetBody(o1);
     dBodyID b2 = dGeomGetBody(o2);
+    if (!m_global.allowInternalCollisions && (b1 != nullptr) == (b2 != nullptr))
+        return;
     if (!m_global.allowConnectedCollisions && b1 && b2 &&
         dAreConnectedExcluding(b1, b2, dJointTypeContact))
-        return;
-    if (!m_global.allowInternalCollisions && (b1 != nullptr) == (b2 != nullptr))
         return;
 
     auto *g1 = static_cast<Geom *>(dGeomGetData(o1));
     auto *g2 = static_cast<Geom *>(dGeomGetData(o2));
     // Unset values (CFM -1, ERP 2, mu infinity, bounce -1, as planes have) give way to the other
     // geom's: max CFM, min ERP, min mu, max bounce.
-    const GeomDescription unset;
+    static const GeomDescription unset;
     const GeomDescription &p1 = g1 ? g1->description() : unset;
     const GeomDescription &p2 = g2 ? g2->description() : unset;
     const double cfm = std::max(p1.softCFM, p2.softCFM);

@@ -13,37 +13,55 @@
 
 namespace gaitsym {
 
+namespace {
+
+// The products with a frame, column by column: small vector expressions that the compiler
+// inlines, where Eigen's general 3 × 3 product kernels stay out-of-line calls at -O2.
+Eigen::Vector3d toWorld(const Eigen::Matrix3d &frame, const Eigen::Vector3d &c)
+{
+    return frame.col(0) * c.x() + frame.col(1) * c.y() + frame.col(2) * c.z();
+}
+Eigen::Vector3d fromWorld(const Eigen::Matrix3d &frame, const Eigen::Vector3d &w)
+{
+    return {frame.col(0).dot(w), frame.col(1).dot(w), frame.col(2).dot(w)};
+}
+
+} // namespace
+
 CylinderWrapStrap::CylinderWrapStrap(std::string id, StrapAttachment origin,
                                      StrapAttachment insertion, Body *cylinderBody,
                                      const Eigen::Vector3d &centre,
                                      const Eigen::Quaterniond &orientation, double radius)
     : Strap(std::move(id)), m_origin(origin), m_insertion(insertion),
-      m_cylinderBody(cylinderBody), m_centre(centre), m_orientation(orientation.normalized()),
-      m_radius(radius)
+      m_cylinderBody(cylinderBody), m_centre(centre),
+      m_axes(orientation.normalized().toRotationMatrix()), m_radius(radius)
 {
+    if (m_radius < 0)
+        m_axes.col(1) = -m_axes.col(1);
     m_forcePoints.resize(4);
 }
 
 bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r,
                              Wrap &out)
 {
-    const double d1 = std::sqrt(o.x() * o.x() + o.y() * o.y());
-    const double d2 = std::sqrt(i.x() * i.x() + i.y() * i.y());
-    if (d1 <= r || d2 <= r)
+    // Squared distances from the axis: an end on or inside the cylinder has no wrap.
+    const double rr = r * r;
+    const double e1 = o.x() * o.x() + o.y() * o.y();
+    const double e2 = i.x() * i.x() + i.y() * i.y();
+    if (e1 <= rr || e2 <= rr)
         return false;
-    // Tangent points: the direction to each end turned by φ = acos(r / d), anticlockwise for
-    // the origin and clockwise for the insertion (cos φ = r / d, sin φ = l / d), without
-    // evaluating the angles themselves.
-    const double l1 = std::sqrt(d1 * d1 - r * r), l2 = std::sqrt(d2 * d2 - r * r);
-    const double c1 = r / d1, s1 = l1 / d1, c2 = r / d2, s2 = l2 / d2;
-    const double ux = o.x() / d1, uy = o.y() / d1, vx = i.x() / d2, vy = i.y() / d2;
-    const double t1x = r * (ux * c1 - uy * s1), t1y = r * (ux * s1 + uy * c1);
-    const double t2x = r * (vx * c2 + vy * s2), t2y = r * (-vx * s2 + vy * c2);
-    // The arc from t1 anticlockwise to t2, in [0, 2π).
-    double rho = std::atan2(t1x * t2y - t1y * t2x, t1x * t2x + t1y * t2y);
-    if (rho < 0)
-        rho += 2 * M_PI;
-    if (rho > M_PI || rho < 1e-10) {
+    // Tangent points: the direction to each end (u = o / d) turned by φ = acos(r / d),
+    // anticlockwise for the origin and clockwise for the insertion. With cos φ = r / d and
+    // sin φ = l / d, t = r (u cos φ ∓ u⊥ sin φ) = (r / d²)(r o ∓ l o⊥): no angle, one division.
+    const double l1 = std::sqrt(e1 - rr), l2 = std::sqrt(e2 - rr);
+    const double k1 = r / e1, k2 = r / e2;
+    const double t1x = k1 * (r * o.x() - l1 * o.y()), t1y = k1 * (r * o.y() + l1 * o.x());
+    const double t2x = k2 * (r * i.x() + l2 * i.y()), t2y = k2 * (r * i.y() - l2 * i.x());
+    // The arc from t1 anticlockwise to t2 is over π exactly when t1 × t2 < 0, and 0 when the
+    // two coincide: the straight line, with no angle to compute.
+    const double cross = t1x * t2y - t1y * t2x, dot = t1x * t2x + t1y * t2y;
+    const double rho = cross < 0 || (cross == 0 && dot >= 0) ? 0 : std::atan2(cross, dot);
+    if (rho < 1e-10) {
         const Eigen::Vector3d line = i - o;
         out.length = line.norm();
         out.originDirection = line / out.length;
@@ -53,13 +71,14 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
     }
     const double c = r * rho;
     const double dx = l1 + c + l2, dz = i.z() - o.z();
-    const double z1 = o.z() + l1 / dx * dz;
-    const double z2 = z1 + c / dx * dz;
+    const double slope = dz / dx;
+    const double z1 = o.z() + l1 * slope;
+    const double z2 = z1 + c * slope;
     out.t1 = Eigen::Vector3d(t1x, t1y, z1);
     out.t2 = Eigen::Vector3d(t2x, t2y, z2);
-    out.originDirection = (out.t1 - o).normalized();
-    out.insertionDirection = (out.t2 - i).normalized();
-
+    const Eigen::Vector3d a = out.t1 - o, b = out.t2 - i;
+    out.originDirection = a * (1 / a.norm());
+    out.insertionDirection = b * (1 / b.norm());
     out.arc = rho;
     out.length = std::sqrt(dx * dx + dz * dz);
     return true;
@@ -68,28 +87,20 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
 double CylinderWrapStrap::computeGeometry()
 {
     const Eigen::Vector3d oWorld = m_origin.world(), iWorld = m_insertion.world();
-    // The cylinder's frame in the world.
-    const Eigen::Quaterniond bodyQ =
-        m_cylinderBody ? m_cylinderBody->orientation().normalized() : Eigen::Quaterniond::Identity();
-    const Eigen::Vector3d bodyP = m_cylinderBody ? m_cylinderBody->position() : Eigen::Vector3d::Zero();
-    const Eigen::Quaterniond q = bodyQ * m_orientation;
-    const Eigen::Vector3d centre = bodyP + bodyQ * m_centre;
-    // A negative radius mirrors the frame (y → −y), which turns the wrap the other way.
-    const double mirror = m_radius < 0 ? -1.0 : 1.0;
-    auto toCylinder = [&](const Eigen::Vector3d &w) {
-        Eigen::Vector3d c = q.conjugate() * (w - centre);
-        c.y() *= mirror;
-        return c;
-    };
-    auto toWorldDirection = [&](Eigen::Vector3d c) {
-        c.y() *= mirror;
-        return Eigen::Vector3d(q * c);
-    };
-    auto toWorldPoint = [&](const Eigen::Vector3d &c) { return Eigen::Vector3d(centre + toWorldDirection(c)); };
-
-    const Eigen::Vector3d o = toCylinder(oWorld), i = toCylinder(iWorld);
+    m_path = {oWorld, iWorld};
+    // The cylinder's frame in the world, its Y axis mirrored for a negative radius (which turns
+    // the wrap the other way): the columns of frame are the frame's axes in world coordinates.
+    Eigen::Matrix3d frame = m_axes;
+    Eigen::Vector3d centre = m_centre;
+    if (m_cylinderBody) {
+        const Eigen::Matrix3d body = m_cylinderBody->rotation();
+        for (int k = 0; k < 3; ++k)
+            frame.col(k) = toWorld(body, m_axes.col(k));
+        centre = m_cylinderBody->position() + toWorld(body, m_centre);
+    }
+    const Eigen::Vector3d o = fromWorld(frame, oWorld - centre);
+    const Eigen::Vector3d i = fromWorld(frame, iWorld - centre);
     Wrap w;
-    m_path.clear();
     if (!wrap(o, i, std::abs(m_radius), w)) {
         // An end inside the cylinder: no force, the length is kept.
         m_wrapping = false;
@@ -97,30 +108,30 @@ double CylinderWrapStrap::computeGeometry()
         m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
         m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
         m_forcePoints[3] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
-        m_path = {oWorld, iWorld};
         return m_lastLength;
     }
     m_wrapping = w.arc > 0;
-    const Eigen::Vector3d uo = toWorldDirection(w.originDirection);
-    const Eigen::Vector3d ui = toWorldDirection(w.insertionDirection);
+    m_lastLength = w.length;
+    if (!m_wrapping) {
+        const Eigen::Vector3d uo = toWorld(frame, w.originDirection);
+        m_forcePoints[0] = {m_origin.body, oWorld, uo};
+        m_forcePoints[1] = {m_insertion.body, iWorld, -uo};
+        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        m_forcePoints[3] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        return w.length;
+    }
+    const Eigen::Vector3d uo = toWorld(frame, w.originDirection);
+    const Eigen::Vector3d ui = toWorld(frame, w.insertionDirection);
     m_forcePoints[0] = {m_origin.body, oWorld, uo};
     m_forcePoints[1] = {m_insertion.body, iWorld, ui};
-    m_frame = q;
+    m_forcePoints[2] = {m_cylinderBody, Eigen::Vector3d(centre + toWorld(frame, w.t1)), -uo};
+    m_forcePoints[3] = {m_cylinderBody, Eigen::Vector3d(centre + toWorld(frame, w.t2)), -ui};
+    m_frame = frame;
     m_frameCentre = centre;
     m_t1 = w.t1;
     m_arc = w.arc;
-    if (m_wrapping) {
-        m_forcePoints[2] = {m_cylinderBody, toWorldPoint(w.t1), -uo};
-        m_forcePoints[3] = {m_cylinderBody, toWorldPoint(w.t2), -ui};
-        m_z1 = w.t1.z();
-        m_z2 = w.t2.z();
-        m_path = {oWorld, iWorld};
-    } else {
-        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
-        m_forcePoints[3] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
-        m_path = {oWorld, iWorld};
-    }
-    m_lastLength = w.length;
+    m_z1 = w.t1.z();
+    m_z2 = w.t2.z();
     return w.length;
 }
 
@@ -129,13 +140,12 @@ const std::vector<Eigen::Vector3d> &CylinderWrapStrap::path() const
     m_drawnPath = m_path;
     if (!m_wrapping || m_path.size() != 2)
         return m_drawnPath;
-    const double r = std::abs(m_radius), mirror = m_radius < 0 ? -1.0 : 1.0;
+    const double r = std::abs(m_radius);
     m_drawnPath.assign(1, m_path[0]);
     const double arcStart = std::atan2(m_t1.y(), m_t1.x());
     for (int k = 0; k <= 16; ++k) {
         const double a = arcStart + m_arc * k / 16.0;
-        const Eigen::Vector3d c(r * std::cos(a), mirror * r * std::sin(a),
-                                m_z1 + (m_z2 - m_z1) * k / 16.0);
+        const Eigen::Vector3d c(r * std::cos(a), r * std::sin(a), m_z1 + (m_z2 - m_z1) * k / 16.0);
         m_drawnPath.push_back(m_frameCentre + m_frame * c);
     }
     m_drawnPath.push_back(m_path[1]);

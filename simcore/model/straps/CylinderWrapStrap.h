@@ -36,12 +36,13 @@ private:
     StrapAttachment m_origin, m_insertion;
     Body *m_cylinderBody;
     Eigen::Vector3d m_centre;
-    Eigen::Quaterniond m_orientation;
+    // The cylinder's axes in its body's frame (columns), Y negated for a negative radius.
+    Eigen::Matrix3d m_axes;
     double m_radius;
     bool m_wrapping = false;
     double m_lastLength = 0;
     // The last wrap, for the drawn path: the cylinder frame in the world and the arc.
-    Eigen::Quaterniond m_frame = Eigen::Quaterniond::Identity();
+    Eigen::Matrix3d m_frame = Eigen::Matrix3d::Identity(); // m_axes in the world
     Eigen::Vector3d m_frameCentre = Eigen::Vector3d::Zero();
     Eigen::Vector3d m_t1 = Eigen::Vector3d::Zero(); // the first tangent point (cylinder frame)
     double m_arc = 0, m_z1 = 0, m_z2 = 0;
