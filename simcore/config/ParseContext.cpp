@@ -156,19 +156,36 @@ std::optional<Eigen::Vector3d> ParseContext::threeNumbers(ElementReader &reader,
     return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
+bool ParseContext::referencedTokens(ElementReader &reader, const std::string &attribute,
+                                    Need need, const Frame &bareFrame,
+                                    std::vector<std::string> &tokens, Frame &frame, size_t &first)
+{
+    auto text = reader.text(attribute, need);
+    if (!text)
+        return false;
+    tokens = tokenize(*text);
+    first = 0;
+    return splitReference(reader, attribute, tokens, bareFrame, frame, first);
+}
+
+std::optional<Eigen::Vector3d> ParseContext::referencedVector(ElementReader &reader,
+                                                              const std::string &attribute,
+                                                              Need need, const Frame &bareFrame,
+                                                              Frame &frame)
+{
+    std::vector<std::string> tokens;
+    size_t first = 0;
+    if (!referencedTokens(reader, attribute, need, bareFrame, tokens, frame, first))
+        return std::nullopt;
+    return threeNumbers(reader, attribute, tokens, first);
+}
+
 std::optional<Eigen::Vector3d> ParseContext::point(ElementReader &reader,
                                                    const std::string &attribute, Need need,
                                                    const Frame &bareFrame)
 {
-    auto text = reader.text(attribute, need);
-    if (!text)
-        return std::nullopt;
-    auto tokens = tokenize(*text);
     Frame frame;
-    size_t first = 0;
-    if (!splitReference(reader, attribute, tokens, bareFrame, frame, first))
-        return std::nullopt;
-    auto p = threeNumbers(reader, attribute, tokens, first);
+    auto p = referencedVector(reader, attribute, need, bareFrame, frame);
     if (!p)
         return std::nullopt;
     return frame.pointToWorld(*p);
@@ -178,15 +195,8 @@ std::optional<Eigen::Vector3d> ParseContext::direction(ElementReader &reader,
                                                        const std::string &attribute, Need need,
                                                        const Frame &bareFrame)
 {
-    auto text = reader.text(attribute, need);
-    if (!text)
-        return std::nullopt;
-    auto tokens = tokenize(*text);
     Frame frame;
-    size_t first = 0;
-    if (!splitReference(reader, attribute, tokens, bareFrame, frame, first))
-        return std::nullopt;
-    auto v = threeNumbers(reader, attribute, tokens, first);
+    auto v = referencedVector(reader, attribute, need, bareFrame, frame);
     if (!v)
         return std::nullopt;
     if (v->stableNorm() < 1e-12) {
@@ -201,13 +211,10 @@ std::optional<Eigen::Quaterniond> ParseContext::orientation(ElementReader &reade
                                                             const std::string &attribute,
                                                             Need need, const Frame &bareFrame)
 {
-    auto text = reader.text(attribute, need);
-    if (!text)
-        return std::nullopt;
-    auto tokens = tokenize(*text);
+    std::vector<std::string> tokens;
     Frame frame;
     size_t first = 0;
-    if (!splitReference(reader, attribute, tokens, bareFrame, frame, first))
+    if (!referencedTokens(reader, attribute, need, bareFrame, tokens, frame, first))
         return std::nullopt;
     std::vector<std::string> rest(tokens.begin() + long(first), tokens.end());
     std::string problem;

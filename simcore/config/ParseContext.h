@@ -80,6 +80,15 @@ public:
                   const std::string &springName, const std::string &dampingName);
 
 private:
+    // The attribute's tokens, its leading body reference (if any) resolved into frame and
+    // first set to the first token after it. False when absent (and not needed) or invalid.
+    bool referencedTokens(ElementReader &reader, const std::string &attribute, Need need,
+                          const Frame &bareFrame, std::vector<std::string> &tokens, Frame &frame,
+                          size_t &first);
+    // Three numbers after an optional body reference, in that body's (or bareFrame's) frame.
+    std::optional<Eigen::Vector3d> referencedVector(ElementReader &reader,
+                                                    const std::string &attribute, Need need,
+                                                    const Frame &bareFrame, Frame &frame);
     bool splitReference(ElementReader &reader, const std::string &attribute,
                         const std::vector<std::string> &tokens, const Frame &bareFrame,
                         Frame &frame, size_t &firstNumber);
