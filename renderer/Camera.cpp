@@ -23,10 +23,7 @@ Eigen::Vector3d fromZUp(const Eigen::Vector3d &v, bool yUp)
 
 Eigen::Vector3d Camera::eye() const
 {
-    const double az = radians(azimuthDegrees), el = radians(elevationDegrees);
-    const Eigen::Vector3d offset(std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el),
-                                 std::sin(el));
-    return target + distance * fromZUp(offset, yUp);
+    return target + distance * fromZUp(viewDirection(*this), yUp);
 }
 
 Eigen::Vector3d Camera::up() const
@@ -102,6 +99,52 @@ void setTopView(Camera &camera)
 {
     camera.azimuthDegrees = 0;
     camera.elevationDegrees = 90;
+}
+
+const std::vector<Eigen::Vector3d> &viewPresetDirections()
+{
+    static const std::vector<Eigen::Vector3d> presets = [] {
+        std::vector<Eigen::Vector3d> v;
+        for (int ring = -3; ring <= 3; ++ring) {
+            const double latitude = radians(22.5 * ring);
+            for (int k = 0; k < 16; ++k) {
+                const double longitude = radians(22.5 * k);
+                v.emplace_back(std::cos(latitude) * std::cos(longitude),
+                               std::cos(latitude) * std::sin(longitude), std::sin(latitude));
+            }
+        }
+        v.emplace_back(0, 0, 1);
+        v.emplace_back(0, 0, -1);
+        return v;
+    }();
+    return presets;
+}
+
+Eigen::Vector3d nearestViewPreset(const Eigen::Vector3d &direction)
+{
+    const Eigen::Vector3d d = direction.normalized();
+    const auto &presets = viewPresetDirections();
+    const Eigen::Vector3d *best = &presets.front();
+    for (const auto &p : presets)
+        if (p.dot(d) > best->dot(d))
+            best = &p;
+    return *best;
+}
+
+Eigen::Vector3d viewDirection(const Camera &camera)
+{
+    const double az = radians(camera.azimuthDegrees), el = radians(camera.elevationDegrees);
+    return {std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el)};
+}
+
+void setViewFrom(Camera &camera, const Eigen::Vector3d &direction)
+{
+    // The inverse of eye(): offset = (sin az cos el, −cos az cos el, sin el).
+    const Eigen::Vector3d d = direction.normalized();
+    const double horizontal = std::hypot(d.x(), d.y());
+    camera.elevationDegrees = std::atan2(d.z(), horizontal) * 180 / std::numbers::pi;
+    camera.azimuthDegrees =
+        horizontal < 1e-12 ? 0 : std::atan2(d.x(), -d.y()) * 180 / std::numbers::pi;
 }
 
 } // namespace gaitsym::render

@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include <vector>
+
 namespace gaitsym::render {
 
 enum class Tracking {
@@ -45,5 +47,17 @@ struct Camera {
 void setFrontView(Camera &camera);
 void setRightView(Camera &camera);
 void setTopView(Camera &camera);
+
+// GaitSym 2014's ViewControlWidget presets: 114 directions from the target to the eye, in
+// Z-up coordinates: 7 latitude rings 22.5° apart (−67.5° to 67.5°) of 16 azimuths each, and
+// the two poles.
+const std::vector<Eigen::Vector3d> &viewPresetDirections();
+// The preset nearest to a direction (any length but zero).
+Eigen::Vector3d nearestViewPreset(const Eigen::Vector3d &direction);
+// Puts the eye in a direction from the target (Z-up coordinates, as the presets), keeping
+// distance and target; looking straight down or up, the image's up is +Y (azimuth 0).
+void setViewFrom(Camera &camera, const Eigen::Vector3d &direction);
+// The eye's unit direction from the target in the same Z-up terms (setViewFrom's inverse).
+Eigen::Vector3d viewDirection(const Camera &camera);
 
 } // namespace gaitsym::render

@@ -6,6 +6,7 @@ add_library(gaitsym_gui_lib STATIC
     PlotDock.cpp
     SimulationWorker.cpp
     Viewport.cpp
+    ViewControl.cpp
     XmlHighlighter.cpp
 )
 set_target_properties(gaitsym_gui_lib PROPERTIES AUTOMOC ON)

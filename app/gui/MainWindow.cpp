@@ -5,6 +5,7 @@
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "PlotDock.h"
+#include "ViewControl.h"
 #include "XmlHighlighter.h"
 
 #include <assimp/version.h>
@@ -90,10 +91,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection, Q_ARG(int, m_stride));
     connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
     buildPlotDock();
+    buildViewDock();
     connectCursor();
 
     applyPreferences(Preferences::load());
     connect(m_viewport, &Viewport::cameraChanged, this, [this] {
+        m_viewControl->setCurrentDirection(render::viewDirection(m_viewport->camera()));
         if (m_recordedFrames >= 0 && m_recordAction && m_recordAction->isChecked())
             QMetaObject::invokeMethod(m_worker, "updateRecordingCamera", Qt::QueuedConnection,
                                       Q_ARG(gaitsym::render::Camera, m_viewport->drawnCamera()),
@@ -269,6 +272,16 @@ void MainWindow::buildMenus()
     connect(m_follow, &QComboBox::currentTextChanged, this, &MainWindow::setFollowBody);
 }
 
+void MainWindow::buildViewDock()
+{
+    auto *dock = new QDockWidget("View", this);
+    dock->setObjectName("ViewDock");
+    m_viewControl = new ViewControl(dock);
+    dock->setWidget(m_viewControl);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    connect(m_viewControl, &ViewControl::directionChosen, this, &MainWindow::showViewFrom);
+}
+
 void MainWindow::buildPlotDock()
 {
     m_plot = new PlotDock(this);
@@ -418,22 +431,34 @@ void MainWindow::setFollowBody(const QString &bodyId)
     m_viewport->update();
 }
 
+void MainWindow::cameraMoved()
+{
+    m_viewControl->setCurrentDirection(render::viewDirection(m_viewport->camera()));
+    m_viewport->update();
+}
+
 void MainWindow::showFrontView()
 {
     render::setFrontView(m_viewport->camera());
-    m_viewport->update();
+    cameraMoved();
 }
 
 void MainWindow::showRightView()
 {
     render::setRightView(m_viewport->camera());
-    m_viewport->update();
+    cameraMoved();
 }
 
 void MainWindow::showTopView()
 {
     render::setTopView(m_viewport->camera());
-    m_viewport->update();
+    cameraMoved();
+}
+
+void MainWindow::showViewFrom(const Eigen::Vector3d &direction)
+{
+    render::setViewFrom(m_viewport->camera(), direction);
+    cameraMoved();
 }
 
 void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &items)
@@ -641,7 +666,7 @@ void MainWindow::loadDefaultView()
     c.trackingOffset = s.value("DefaultTrackingOffset", c.trackingOffset).toDouble();
     c.nearClip = c.distance / 100;
     c.farClip = c.distance * 100;
-    m_viewport->update();
+    cameraMoved();
 }
 
 QString MainWindow::aboutText() const

@@ -23,6 +23,7 @@ class QComboBox;
 namespace gaitsym::gui {
 
 class PlotDock;
+class ViewControl;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -71,6 +72,7 @@ public:
     // Version, and the libraries' versions (Help ▸ About).
     QString aboutText() const;
     PlotDock *plotDock() const { return m_plot; }
+    ViewControl *viewControl() const { return m_viewControl; }
 
 public slots:
     void runSimulation();
@@ -90,6 +92,8 @@ public slots:
     void showFrontView();
     void showRightView();
     void showTopView();
+    // The eye in a direction from the target (Z-up terms), as the View dock's discs ask.
+    void showViewFrom(const Eigen::Vector3d &direction);
     // GaitSym 2014's Save/Load Default View: the camera kept in the settings.
     void saveDefaultView();
     void loadDefaultView();
@@ -126,6 +130,9 @@ private:
     void timeLimitDialog();
     // The Plot dock, fed by every snapshot.
     void buildPlotDock();
+    void buildViewDock();
+    // After the camera is set in code: the View dock marks it and the viewport redraws.
+    void cameraMoved();
     // The 3D cursor's readout: the status bar and the clipboard.
     void connectCursor();
     void showCursor();
@@ -157,6 +164,7 @@ private:
     QStringList m_dumpIds;
     QString m_newModelFolder;
     PlotDock *m_plot = nullptr;
+    ViewControl *m_viewControl = nullptr;
 };
 
 } // namespace gaitsym::gui

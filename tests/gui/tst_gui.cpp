@@ -7,6 +7,7 @@
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "PlotDock.h"
+#include "ViewControl.h"
 
 #include <QApplication>
 #include <QClipboard>
@@ -385,6 +386,45 @@ private slots:
         d = (c.eye() - c.target).normalized();
         QVERIFY((d - Eigen::Vector3d::UnitZ()).norm() < 1e-9);
         w.showRightView();
+    }
+
+    // The View dock's discs (GaitSym 2014's ViewControlWidget): a click snaps to the nearest
+    // of the 114 presets and the eye goes there; outside the discs nothing changes.
+    void viewDiscsPutTheCameraWhereTheySay()
+    {
+        MainWindow &w = *m_window;
+        ViewControl *vc = w.viewControl();
+        QVERIFY(vc && vc->isVisible());
+        render::Camera &c = w.viewport()->camera();
+        auto eyeDirection = [&] { return Eigen::Vector3d((c.eye() - c.target).normalized()); };
+        auto click = [&](const Eigen::Vector3d &on) {
+            const auto p = vc->pointOf(on);
+            QVERIFY(p);
+            QTest::mouseClick(vc, Qt::LeftButton, {}, p->toPoint());
+        };
+        // The side disc's centre is the side view (eye on −Y), its right edge the front view
+        // (eye on +X); the top disc's centre is the top view.
+        w.showFrontView();
+        click({0, -1, 0});
+        QVERIFY((eyeDirection() - Eigen::Vector3d(0, -1, 0)).norm() < 1e-9);
+        click({0.999, -0.04, 0});
+        QVERIFY((eyeDirection() - Eigen::Vector3d(1, 0, 0)).norm() < 1e-9);
+        click({0, 0, 1});
+        QVERIFY((eyeDirection() - Eigen::Vector3d(0, 0, 1)).norm() < 1e-9);
+        QVERIFY((c.up() - Eigen::Vector3d(0, 1, 0)).norm() < 1e-9);
+        // 30° up from the side, a little to the front: snaps to the 22.5° ring, 22.5° round.
+        const double el = 30 * std::numbers::pi / 180, az = 20 * std::numbers::pi / 180;
+        click({std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el)});
+        QVERIFY(std::abs(c.elevationDegrees - 22.5) < 1e-9);
+        QVERIFY(std::abs(c.azimuthDegrees - 22.5) < 1e-9);
+        // Outside both discs: no change.
+        const double before = c.azimuthDegrees;
+        QTest::mouseClick(vc, Qt::LeftButton, {}, QPoint(1, 1));
+        QCOMPARE(c.azimuthDegrees, before);
+        QVERIFY(!vc->presetAt(QPointF(1, 1)));
+        // The menu's views move the disc's mark too.
+        w.showRightView();
+        QVERIFY((*vc->pointOf({0, -1, 0}) - *vc->pointOf(render::viewDirection(c))).manhattanLength() < 1e-9);
     }
 
     // Following a body: the drawn camera's target X is the body's X.

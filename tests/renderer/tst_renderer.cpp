@@ -248,6 +248,50 @@ private slots:
         QVERIFY((c.up() - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
     }
 
+    // GaitSym 2014's 114 view presets: unit and distinct, the axis views among them, rings
+    // 22.5° apart; each put on the camera gives exactly that eye direction, and a direction
+    // between presets snaps to the nearest.
+    void viewPresets()
+    {
+        const auto &presets = viewPresetDirections();
+        QCOMPARE(presets.size(), size_t(114));
+        for (size_t i = 0; i < presets.size(); ++i) {
+            QVERIFY(std::abs(presets[i].norm() - 1) < 1e-12);
+            for (size_t j = 0; j < i; ++j)
+                QVERIFY((presets[i] - presets[j]).norm() > 0.1);
+        }
+        // The closest two on the equator are 22.5° apart, as are neighbouring rings.
+        const double step = 2 * std::sin(22.5 / 2 * std::numbers::pi / 180);
+        int neighbours = 0;
+        for (const auto &p : presets)
+            neighbours += std::abs((p - Eigen::Vector3d::UnitX()).norm() - step) < 1e-12;
+        QCOMPARE(neighbours, 4); // ±22.5° in azimuth and in latitude
+        Camera c = sideCamera(4, 30);
+        c.target = {1, 2, 3};
+        for (const auto &p : presets) {
+            setViewFrom(c, p);
+            QVERIFY((c.eye() - (c.target + 4 * p)).norm() < 1e-12);
+            // The image's up stays perpendicular to the view.
+            QVERIFY(std::abs(c.up().dot(p)) < 1e-12);
+        }
+        for (const Eigen::Vector3d &axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
+                                            Eigen::Vector3d(0, 0, 1)})
+            QVERIFY((nearestViewPreset(axis) - axis).norm() < 1e-12);
+        // 10° above the side view snaps down to it; 15° snaps up to the 22.5° ring.
+        const double ten = 10 * std::numbers::pi / 180, fifteen = 15 * std::numbers::pi / 180;
+        QVERIFY((nearestViewPreset({0, -std::cos(ten), std::sin(ten)}) - Eigen::Vector3d(0, -1, 0))
+                    .norm() < 1e-12);
+        const Eigen::Vector3d ring = nearestViewPreset({0, -std::cos(fifteen), std::sin(fifteen)});
+        QVERIFY(std::abs(std::asin(ring.z()) * 180 / std::numbers::pi - 22.5) < 1e-9);
+        // Straight down: the top view, its up +Y as setTopView's.
+        setViewFrom(c, {0, 0, 1});
+        QVERIFY((c.up() - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
+        // With Y up the preset is in Z-up terms: the side view's eye goes to +Z.
+        c.yUp = true;
+        setViewFrom(c, {0, -1, 0});
+        QVERIFY((c.eye() - (c.target + Eigen::Vector3d(0, 0, 4))).norm() < 1e-12);
+    }
+
     // With Y up the same angles turn about Y: the side view's eye is on +Z (Z-up's -Y), up is
     // +Y, and the model's YUp reaches the scene.
     void yUpCamera()
