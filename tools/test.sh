@@ -38,7 +38,7 @@ ctest --test-dir build-asan --output-on-failure -j "$JOBS"
 phase "tests (clang, ASan+UBSan)"
 
 # The loader fuzz target, reproducibly: a fixed seed, the committed corpus (copied, so that
-# new inputs stay out of the tree) and a fixed number of runs (60 to 80 s on this machine; simcore
+# new inputs stay out of the tree) and a fixed number of runs (70 to 90 s on this machine; simcore
 # carries libFuzzer's coverage in this tree, so more inputs load and are simulated than
 # blind mutation reaches, and each run costs more).
 fuzz_work=$(mktemp -d)
@@ -52,7 +52,7 @@ rm -rf "$fuzz_work"
 phase "fuzz (loader, 42000 runs)"
 
 # The mutation fuzz target in the same way: valid models (tests/fuzz/seeds/ and the bundled
-# examples) mutated attribute by attribute and run for up to 300 steps (about 60 s here).
+# examples) mutated attribute by attribute and run for up to 300 steps (70 to 100 s here).
 fuzz_work=$(mktemp -d)
 cp -r tests/fuzz/corpus/mutate "$fuzz_work/corpus"
 (cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_mutate" -seed=1 -runs=1100 \
