@@ -237,6 +237,21 @@ private slots:
         // The drawn path lies on or outside the cylinder.
         for (const auto &p : under.path())
             QVERIFY(std::hypot(p.x(), p.y()) > r - 1e-12);
+
+        // Exactly half a turn: from (0.3, r) along y = r, round the far side, back along
+        // y = −r. The tangent points (0, ±r) are opposite (their cross product is −0), which
+        // is the 180° limit itself and still wraps: 0.3 + π r + 0.3.
+        CylinderWrapStrap::Wrap half;
+        QVERIFY(CylinderWrapStrap::wrap({0.3, r, 0}, {0.3, -r, 0}, r, half));
+        QCOMPARE(half.arc, M_PI);
+        QVERIFY(std::abs(half.length - (0.6 + M_PI * r)) < 1e-15);
+        QVERIFY((half.t1 - Eigen::Vector3d(0, r, 0)).norm() < 1e-15);
+        QVERIFY((half.t2 - Eigen::Vector3d(0, -r, 0)).norm() < 1e-15);
+        QVERIFY((half.originDirection - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-15);
+        QVERIFY((half.insertionDirection - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-15);
+        // With the insertion 1 mm higher its tangent point moves on past (0, −r): the arc
+        // would be a little over 180°, so there is no wrap and the path is the straight line.
+        QVERIFY(CylinderWrapStrap::wrap({0.3, r, 0}, {0.3, -r + 1e-3, 0}, r, half) && half.arc == 0);
     }
 
     void cylinderWrapEngagesAndReleasesAsTheHingeTurns() {

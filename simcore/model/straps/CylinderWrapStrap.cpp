@@ -58,9 +58,11 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
     const double t1x = k1 * (r * o.x() - l1 * o.y()), t1y = k1 * (r * o.y() + l1 * o.x());
     const double t2x = k2 * (r * i.x() + l2 * i.y()), t2y = k2 * (r * i.y() - l2 * i.x());
     // The arc from t1 anticlockwise to t2 is over π exactly when t1 × t2 < 0, and 0 when the
-    // two coincide: the straight line, with no angle to compute.
+    // two coincide: the straight line, with no angle to compute. Opposite points (a cross
+    // product of ±0) are half a turn apart, hence the absolute value.
     const double cross = t1x * t2y - t1y * t2x, dot = t1x * t2x + t1y * t2y;
-    const double rho = cross < 0 || (cross == 0 && dot >= 0) ? 0 : std::atan2(cross, dot);
+    const double rho =
+        cross < 0 || (cross == 0 && dot >= 0) ? 0 : std::atan2(std::abs(cross), dot);
     if (rho < 1e-10) {
         const Eigen::Vector3d line = i - o;
         out.length = line.norm();
