@@ -92,6 +92,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
     buildPlotDock();
     buildViewDock();
+    // Any dock can be closed, and the window's layout is kept across runs: the View menu's
+    // Panels bring a closed one back.
+    QMenu *panels = m_viewMenu->addMenu("&Panels");
+    for (QDockWidget *dock : findChildren<QDockWidget *>())
+        panels->addAction(dock->toggleViewAction());
     connectCursor();
 
     applyPreferences(Preferences::load());
@@ -201,7 +206,7 @@ void MainWindow::buildMenus()
     sim->addAction("Step &Frame", QKeySequence("Ctrl+F"), this, &MainWindow::stepFrame);
     sim->addAction("Res&tart", QKeySequence("Ctrl+Shift+R"), this, &MainWindow::restartSimulation);
 
-    QMenu *view = menuBar()->addMenu("&View");
+    QMenu *view = m_viewMenu = menuBar()->addMenu("&View");
     view->addAction("&Front", QKeySequence("Ctrl+1"), this, &MainWindow::showFrontView);
     view->addAction("&Right", QKeySequence("Ctrl+2"), this, &MainWindow::showRightView);
     view->addAction("&Top", QKeySequence("Ctrl+3"), this, &MainWindow::showTopView);

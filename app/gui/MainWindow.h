@@ -165,6 +165,7 @@ private:
     QString m_newModelFolder;
     PlotDock *m_plot = nullptr;
     ViewControl *m_viewControl = nullptr;
+    QMenu *m_viewMenu = nullptr;
 };
 
 } // namespace gaitsym::gui

@@ -18,6 +18,9 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QMenu>
+#include <QDockWidget>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
@@ -425,6 +428,36 @@ private slots:
         // The menu's views move the disc's mark too.
         w.showRightView();
         QVERIFY((*vc->pointOf({0, -1, 0}) - *vc->pointOf(render::viewDirection(c))).manhattanLength() < 1e-9);
+    }
+
+    // Every dock closed by its button comes back from View ▸ Panels (the layout is kept
+    // across runs, so a closed dock would otherwise stay closed for good).
+    void closedPanelsComeBackFromTheViewMenu()
+    {
+        MainWindow &w = *m_window;
+        QMenu *panels = nullptr;
+        for (QAction *a : w.menuBar()->actions())
+            if (a->text() == "&View")
+                for (QAction *b : a->menu()->actions())
+                    if (b->text() == "&Panels")
+                        panels = b->menu();
+        QVERIFY(panels);
+        const QList<QDockWidget *> docks = w.findChildren<QDockWidget *>();
+        QCOMPARE(docks.size(), 4); // Status, Model file, Plot, View
+        QCOMPARE(panels->actions().size(), docks.size());
+        for (QDockWidget *dock : docks) {
+            QVERIFY(dock->isVisible());
+            dock->close();
+            QVERIFY(!dock->isVisible());
+            QAction *toggle = nullptr;
+            for (QAction *a : panels->actions())
+                if (a->text() == dock->windowTitle())
+                    toggle = a;
+            QVERIFY2(toggle, qPrintable(dock->windowTitle()));
+            QVERIFY(!toggle->isChecked());
+            toggle->trigger();
+            QVERIFY(dock->isVisible());
+        }
     }
 
     // Following a body: the drawn camera's target X is the body's X.
