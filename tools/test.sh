@@ -37,27 +37,26 @@ export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 ctest --test-dir build-asan --output-on-failure -j "$JOBS"
 phase "tests (clang, ASan+UBSan)"
 
-# The loader fuzz target, reproducibly: a fixed seed, the committed corpus (copied, so that
-# new inputs stay out of the tree) and a fixed number of runs (70 to 90 s on this machine; simcore
-# carries libFuzzer's coverage in this tree, so more inputs load and are simulated than
-# blind mutation reaches, and each run costs more).
-fuzz_work=$(mktemp -d)
+# A fuzz target, reproducibly: a fixed seed, a copy of its committed corpus (so that new inputs
+# stay out of the tree) and a fixed number of runs. Arguments: target, corpus, runs, max_len.
 repo=$PWD
-cp -r tests/fuzz/corpus/loader "$fuzz_work/corpus"
-(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_loader" -seed=1 -runs=42000 \
-    -max_len=65536 -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
-    echo "fuzz_loader found a problem:"; tail -60 "$fuzz_work/fuzz.log"; exit 1; }
-grep -E "^Done|stat::number_of_executed_units" "$fuzz_work/fuzz.log" || true
-rm -rf "$fuzz_work"
-phase "fuzz (loader, 42000 runs)"
+fuzz() {
+    local work
+    work=$(mktemp -d)
+    cp -r "tests/fuzz/corpus/$2" "$work/corpus"
+    (cd "$work" && "$repo/build-asan/tests/fuzz/$1" -seed=1 -runs="$3" -max_len="$4" \
+        -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
+        echo "$1 found a problem:"; tail -60 "$work/fuzz.log"; exit 1; }
+    grep -E "^Done|stat::number_of_executed_units" "$work/fuzz.log" || true
+    rm -rf "$work"
+    phase "fuzz ($2, $3 runs)"
+}
 
-# The mutation fuzz target in the same way: valid models (tests/fuzz/seeds/ and the bundled
-# examples) mutated attribute by attribute and run for up to 300 steps (70 to 100 s here).
-fuzz_work=$(mktemp -d)
-cp -r tests/fuzz/corpus/mutate "$fuzz_work/corpus"
-(cd "$fuzz_work" && "$repo/build-asan/tests/fuzz/fuzz_mutate" -seed=1 -runs=1100 \
-    -max_len=4096 -timeout=30 -print_final_stats=1 corpus > fuzz.log 2>&1) || {
-    echo "fuzz_mutate found a problem:"; tail -60 "$fuzz_work/fuzz.log"; exit 1; }
-grep -E "^Done|stat::number_of_executed_units" "$fuzz_work/fuzz.log" || true
-rm -rf "$fuzz_work"
-phase "fuzz (mutate, 1100 runs)"
+# The loader target: arbitrary bytes as a model file (70 to 110 s on this machine; simcore
+# carries libFuzzer's coverage in this tree, so more inputs load and are simulated than blind
+# mutation reaches, and each run costs more).
+fuzz fuzz_loader loader 42000 65536
+
+# The mutation target: valid models (tests/fuzz/seeds/ and the bundled examples) mutated
+# attribute by attribute and run for up to 300 steps (70 to 100 s here).
+fuzz fuzz_mutate mutate 1100 4096

@@ -536,10 +536,12 @@ void Simulation::step()
     const Clock::time_point worldStart = m_profiling ? Clock::now() : Clock::time_point();
     try {
         // Without finite tensions the abort check after the step names the muscle.
-        if (finiteTensions && m_global.stepType == StepType::QuickStep)
-            dWorldQuickStep(m_world, h);
-        else if (finiteTensions)
-            dWorldStep(m_world, h);
+        if (finiteTensions) {
+            if (m_global.stepType == StepType::QuickStep)
+                dWorldQuickStep(m_world, h);
+            else
+                dWorldStep(m_world, h);
+        }
     } catch (const std::runtime_error &e) {
         if (m_odeError.empty())
             m_odeError = e.what();

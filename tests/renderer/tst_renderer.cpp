@@ -68,6 +68,13 @@ RenderStyle bareStyle()
     return s;
 }
 
+// A small file written whole (a mesh, or something that is not one); false if it cannot be.
+bool writeFile(const QString &path, const QByteArray &text)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+}
+
 // A box mesh [-sx/2, sx/2] × ... as OBJ, faces anticlockwise from outside (or reversed).
 void writeBoxObj(const QString &path, const Eigen::Vector3d &size, bool reversed = false)
 {
@@ -488,11 +495,9 @@ private slots:
     void badMeshDrawsBothSides()
     {
         QTemporaryDir dir;
-        QFile sheet(dir.filePath("sheet.obj"));
-        QVERIFY(sheet.open(QIODevice::WriteOnly));
         // Anticlockwise seen from +Y: its front faces away from the camera on -Y.
-        sheet.write("v -0.3 0 -0.3\nv 0.3 0 -0.3\nv 0 0 0.3\nf 1 3 2\n");
-        sheet.close();
+        QVERIFY(writeFile(dir.filePath("sheet.obj"),
+                          "v -0.3 0 -0.3\nv 0.3 0 -0.3\nv 0 0 0.3\nf 1 3 2\n"));
         const Camera camera = sideCamera(3, 30);
         auto pixels = [&](const std::string &attributes) {
             auto loaded = loadModel(dir, bodyElement("Sheet", "0 0 0", attributes));
@@ -511,10 +516,8 @@ private slots:
     void verticesAsSpheres()
     {
         QTemporaryDir dir;
-        QFile points(dir.filePath("points.obj"));
-        QVERIFY(points.open(QIODevice::WriteOnly));
-        points.write("v -0.6 0 -0.4\nv 0.6 0 -0.4\nv -0.6 0 0.4\nv 0.6 0 0.4\nf 1 2 4\nf 1 4 3\n");
-        points.close();
+        QVERIFY(writeFile(dir.filePath("points.obj"), "v -0.6 0 -0.4\nv 0.6 0 -0.4\nv -0.6 0 0.4\n"
+                                                      "v 0.6 0 0.4\nf 1 2 4\nf 1 4 3\n"));
         const double r = 0.05, d = 5;
         auto loaded =
             loadModel(dir, bodyElement("Dots", "0 0 0",
@@ -604,10 +607,7 @@ private slots:
     void missingOrBadMeshIsAWarningAndABox()
     {
         QTemporaryDir dir;
-        QFile junk(dir.filePath("junk.obj"));
-        QVERIFY(junk.open(QIODevice::WriteOnly));
-        junk.write("this is not a mesh\n\x01\x02\x03");
-        junk.close();
+        QVERIFY(writeFile(dir.filePath("junk.obj"), "this is not a mesh\n\x01\x02\x03"));
         for (const char *file : {"nothere.obj", "junk.obj"}) {
             auto loaded = loadModel(
                 dir, bodyElement("Bone", "0 0 0", std::string("GraphicFile=\"") + file + "\""));
