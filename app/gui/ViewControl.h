@@ -26,6 +26,9 @@ public:
     // those below and behind (y > 0, z < 0).
     std::optional<QPointF> pointOf(const Eigen::Vector3d &direction) const;
 
+    // The direction marked as the current view.
+    const Eigen::Vector3d &currentDirection() const { return m_current; }
+
 public slots:
     // The eye's direction from the target now (Z-up terms), marked on the discs.
     void setCurrentDirection(const Eigen::Vector3d &direction);

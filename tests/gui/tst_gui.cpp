@@ -425,9 +425,14 @@ private slots:
         QTest::mouseClick(vc, Qt::LeftButton, {}, QPoint(1, 1));
         QCOMPARE(c.azimuthDegrees, before);
         QVERIFY(!vc->presetAt(QPointF(1, 1)));
-        // The menu's views move the disc's mark too.
+        // A click marks the preset it chose; the menu's views move the mark too.
+        QVERIFY(std::abs(std::asin(vc->currentDirection().z()) * 180 / std::numbers::pi - 22.5) <
+                1e-9);
         w.showRightView();
-        QVERIFY((*vc->pointOf({0, -1, 0}) - *vc->pointOf(render::viewDirection(c))).manhattanLength() < 1e-9);
+        QVERIFY((vc->currentDirection() - Eigen::Vector3d(0, -1, 0)).norm() < 1e-9);
+        w.showTopView();
+        QVERIFY((vc->currentDirection() - Eigen::Vector3d(0, 0, 1)).norm() < 1e-9);
+        w.showRightView();
     }
 
     // Every dock closed by its button comes back from View ▸ Panels (the layout is kept
