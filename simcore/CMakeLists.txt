@@ -1,5 +1,7 @@
 # simcore: config -> description -> running world. No GUI, no OpenGL.
 add_library(simcore STATIC
+    config/CorrectionNotes.cpp
+    config/Corrections.cpp
     config/Diagnostics.cpp
     config/ElementReader.cpp
     config/ModelParser.cpp

@@ -117,7 +117,10 @@ ignored with a warning (see docs/cli.md); -W, -f and -D set the pictures' camera
 
 Options new in this version:
   --check                   read and build the model, print every diagnostic, do not run
-  --strict                  treat warnings as errors
+  --strict                  treat warnings as errors (notes stay notes)
+  --corrections LIST        corrections of GaitSym 2014's computations to apply, overriding
+                            GLOBAL Corrections: none (the default: GaitSym 2014's numbers),
+                            all, or names separated by commas or spaces (docs/compatibility.md)
   --output-dir DIR          write dumps, the model state and the score into DIR
   --continue-time           start at the model state's STATE SimulationTime
   --summary FILE.json       write a machine-readable summary of the run
@@ -399,6 +402,15 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             o.check = true;
         } else if (a == "--strict") {
             o.strict = true;
+        } else if (a == "--corrections") {
+            if (!take("list"))
+                return fail(a + " needs a list of corrections (none, all or names from " +
+                            knownCorrectionNames() + ")");
+            std::string error;
+            auto set = parseCorrections(value, error);
+            if (!set)
+                return fail(a + ": " + error);
+            o.corrections = *set;
         } else if (a == "--continue-time") {
             o.continueTime = true;
         } else if (a == "--sanity-tolerance") {

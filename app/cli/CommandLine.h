@@ -27,6 +27,7 @@ struct CommandLineOptions {
     std::string scoreFile;
     std::string graphicsRoot;
     std::optional<double> sanityTolerance; // --sanity-tolerance
+    std::optional<CorrectionSet> corrections; // --corrections: overrides GLOBAL Corrections
     int debugLevel = 0;
     std::vector<int> debugLevels; // every -d given (names resolved)
     std::string debugFunctionFilter, debugNameFilter;

@@ -123,6 +123,11 @@ bool writeSummary(const std::string &path, const Simulation &sim, const std::str
     j += "  \"model_sha256\": " + jsonString(digest.toStdString()) + ",\n";
     j += "  \"command_line\": " + jsonString(commandLine) + ",\n";
     j += "  \"genome\": null,\n";
+    j += "  \"corrections\": [";
+    const std::vector<std::string> corrections = sim.description().corrections.names();
+    for (size_t k = 0; k < corrections.size(); ++k)
+        j += (k ? ", " : "") + jsonString(corrections[k]);
+    j += "],\n";
     j += "  \"score\": " + jsonNumber(score) + ",\n";
     j += "  \"end_reason\": " + jsonString(reason) + ",\n";
     j += std::string("  \"numerical_failure\": ") +
@@ -238,6 +243,7 @@ int main(int argc, char **argv)
     parseOptions.newStyleInputs = o.newStyleInputs;
     parseOptions.graphicsRoot = o.graphicsRoot;
     parseOptions.sanityTolerance = o.sanityTolerance;
+    parseOptions.corrections = o.corrections;
     ModelDescription model = parseModelFile(o.configFile, parseOptions);
     if (has(int(DebugLevel::Xml)))
         printXmlTrace(model);
@@ -246,8 +252,8 @@ int main(int argc, char **argv)
     std::cerr << model.diagnostics.formatAll();
     if (model.diagnostics.hasErrors()) {
         std::cerr << "gaitsym: " << o.configFile << ": " << model.diagnostics.errorCount()
-                  << " error(s), " << model.diagnostics.warningCount()
-                  << " warning(s); the model was not run\n";
+                  << " error(s), " << model.diagnostics.warningCount() << " warning(s), "
+                  << model.diagnostics.noteCount() << " note(s); the model was not run\n";
         return 1;
     }
     SimulationOptions simOptions;
@@ -292,7 +298,8 @@ int main(int argc, char **argv)
         std::cout << o.configFile << ": OK: " << model.bodies.size() << " bodies, "
                   << model.joints.size() << " joints, " << model.geoms.size() << " geoms, "
                   << model.reporters.size() << " reporters; " << model.diagnostics.warningCount()
-                  << " warning(s)\n";
+                  << " warning(s), " << model.diagnostics.noteCount() << " note(s); corrections: "
+                  << model.corrections.displayText() << "\n";
         return 0;
     }
     if ((sim->global().outputModelStateAtCycle >= 0 || o.modelState.atCycle >= 0) &&

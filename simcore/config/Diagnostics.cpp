@@ -1,4 +1,4 @@
-// Diagnostics: formatting and bookkeeping of located errors and warnings.
+// Diagnostics: formatting and bookkeeping of located errors, warnings and notes.
 #include "Diagnostics.h"
 
 namespace gaitsym {
@@ -11,7 +11,9 @@ std::string Diagnostic::format() const
         if (location.column > 0)
             s += ":" + std::to_string(location.column);
     }
-    s += severity == Severity::Error ? ": error: " : ": warning: ";
+    s += severity == Severity::Error     ? ": error: "
+         : severity == Severity::Warning ? ": warning: "
+                                         : ": note: ";
     if (!element.empty()) {
         s += element;
         if (!id.empty())
@@ -38,17 +40,30 @@ void DiagnosticList::warning(const SourceLocation &where, const std::string &ele
     m_items.push_back({Severity::Warning, where, element, id, attribute, message});
 }
 
+void DiagnosticList::note(const SourceLocation &where, const std::string &element,
+                          const std::string &id, const std::string &attribute,
+                          const std::string &message)
+{
+    m_items.push_back({Severity::Note, where, element, id, attribute, message});
+}
+
 bool DiagnosticList::hasErrors() const { return errorCount() > 0; }
 
-int DiagnosticList::errorCount() const
+namespace {
+
+int count(const std::vector<Diagnostic> &items, Severity severity)
 {
     int n = 0;
-    for (const auto &d : m_items)
-        n += d.severity == Severity::Error;
+    for (const auto &d : items)
+        n += d.severity == severity;
     return n;
 }
 
-int DiagnosticList::warningCount() const { return int(m_items.size()) - errorCount(); }
+} // namespace
+
+int DiagnosticList::errorCount() const { return count(m_items, Severity::Error); }
+int DiagnosticList::warningCount() const { return count(m_items, Severity::Warning); }
+int DiagnosticList::noteCount() const { return count(m_items, Severity::Note); }
 
 std::string DiagnosticList::formatAll() const
 {
@@ -61,7 +76,8 @@ std::string DiagnosticList::formatAll() const
 void DiagnosticList::promoteWarnings()
 {
     for (auto &d : m_items)
-        d.severity = Severity::Error;
+        if (d.severity == Severity::Warning)
+            d.severity = Severity::Error;
 }
 
 ModelError::ModelError(DiagnosticList diagnostics)

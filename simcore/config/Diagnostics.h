@@ -1,4 +1,5 @@
-// Diagnostics: located errors and warnings about a model file, collected rather than thrown.
+// Diagnostics: located errors, warnings and notes about a model file, collected rather than
+// thrown.
 #pragma once
 
 #include <stdexcept>
@@ -13,7 +14,9 @@ struct SourceLocation {
     int column = 0;
 };
 
-enum class Severity { Warning, Error };
+// A note says something the user should know that is not a problem (a GaitSym 2014 computation
+// in force, say): listed and counted apart from warnings, never made an error by --strict.
+enum class Severity { Note, Warning, Error };
 
 // One problem in an input file: where it is, which element, ID and attribute, and what was
 // expected. `format()` gives the `file:line:column: error: ...` form the tools print.
@@ -34,14 +37,17 @@ public:
                const std::string &attribute, const std::string &message);
     void warning(const SourceLocation &where, const std::string &element, const std::string &id,
                  const std::string &attribute, const std::string &message);
+    void note(const SourceLocation &where, const std::string &element, const std::string &id,
+              const std::string &attribute, const std::string &message);
     void add(Diagnostic d) { m_items.push_back(std::move(d)); }
 
     bool hasErrors() const;
     int errorCount() const;
     int warningCount() const;
+    int noteCount() const;
     const std::vector<Diagnostic> &items() const { return m_items; }
     std::string formatAll() const;
-    // Warnings become errors (the --strict option).
+    // Warnings become errors (the --strict option); notes stay notes.
     void promoteWarnings();
 
 private:

@@ -2,6 +2,7 @@
 // at the starting pose) with source locations. Built by parseModel(), consumed by Simulation.
 #pragma once
 
+#include "Corrections.h"
 #include "Diagnostics.h"
 #include "XmlReader.h"
 #include "mesh/TriangleMesh.h"
@@ -289,6 +290,9 @@ struct ModelDescription {
     std::string fileName;
     XmlDocument document; // the file as read, for writing the model state
     GlobalDescription global;
+    // The corrections of GaitSym 2014's computations in force (GLOBAL Corrections, or the
+    // command line's --corrections): each element reads them when it is built.
+    CorrectionSet corrections;
     bool hasGlobal = false;
     std::vector<PlaneDescription> planes;
     std::vector<BodyDescription> bodies;
@@ -317,6 +321,7 @@ struct ParseOptions {
     std::string graphicsRoot;    // -g: searched first for GraphicFile meshes
     MeshLimits meshLimits;
     std::optional<double> sanityTolerance; // overrides IOCONTROL SanityCheckTolerance
+    std::optional<CorrectionSet> corrections; // --corrections: overrides GLOBAL Corrections
 };
 
 // Reads and checks a model file. Never throws for bad input: problems are in the returned

@@ -1,5 +1,6 @@
 // ModelParser: reads a GAITSYMODE file into a ModelDescription, element by element in document
 // order (GLOBAL first, because its step size converts spring constants elsewhere).
+#include "CorrectionNotes.h"
 #include "ModelDescription.h"
 #include "ParseContext.h"
 #include "SanityCheck.h"
@@ -38,11 +39,16 @@ void parseDocument(ModelDescription &model, const ParseOptions &options)
                                 "the required GLOBAL element is missing");
     }
 
+    // GaitSym 2014 read GLOBAL where it stands, so elements before it converted their spring
+    // constants with a step size of 0 (behaviour notes 9); global-first uses GLOBAL's step.
+    if (!model.corrections.has(Correction::GlobalFirst))
+        ctx.conversionStepSize = 0;
     for (size_t i = 0; i < doc.elements.size(); ++i) {
         const XmlElement &e = doc.elements[i];
         ElementReader reader(e, model.diagnostics, options.limits);
         const int errorsBefore = model.diagnostics.errorCount();
         if (e.name == "GLOBAL") {
+            ctx.conversionStepSize = ctx.integrationStepSize;
             continue;
         } else if (e.name == "IOCONTROL") {
             parseIoControl(ctx, reader);
@@ -103,6 +109,11 @@ void parseDocument(ModelDescription &model, const ParseOptions &options)
                 break;
             }
     }
+    if (ctx.firstBeforeGlobalConversion)
+        noteCorrection(model, Correction::GlobalFirst, ctx.firstBeforeGlobalConversion->first,
+                       ctx.firstBeforeGlobalConversion->second, "", "");
+    if (!model.diagnostics.hasErrors())
+        noteCorrections(model);
     // IOCONTROL SanityCheckLeft/Right/Axis: warnings only, on the model as parsed.
     if (!model.sanityCheckAxis.empty())
         checkLeftRightSymmetry(model, options.sanityTolerance.value_or(model.sanityCheckTolerance));

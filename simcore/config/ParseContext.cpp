@@ -4,6 +4,7 @@
 #include "StringGrammar.h"
 
 #include <cctype>
+#include <cmath>
 
 namespace gaitsym {
 
@@ -243,50 +244,71 @@ ParseContext::ErpCfm ParseContext::erpCfm(ElementReader &reader, const std::stri
                                           const std::string &dampingName)
 {
     ErpCfm result;
-    const double h = integrationStepSize;
     auto spring = reader.number(springName, Need::Optional);
-    if (spring) {
-        if (*spring <= 0) {
-            reader.error(springName, "expected a spring constant greater than zero, found " +
-                                         formatNumber(*spring));
+    if (!spring) {
+        if (reader.has(dampingName)) {
+            reader.error(dampingName, dampingName + " needs " + springName + " beside it");
             return result;
         }
-        auto damping = reader.number(dampingName, Need::Optional);
-        if (damping) {
-            if (*damping < 0) {
-                reader.error(dampingName, "expected a damping constant of zero or more, found " +
-                                              formatNumber(*damping));
-                return result;
-            }
-            result.erp = h * *spring / (h * *spring + *damping);
-            result.cfm = 1.0 / (h * *spring + *damping);
-            if (reader.has(erpName))
-                reader.warning(erpName, "ignored: " + springName + " and " + dampingName +
-                                            " set ERP and CFM");
-            if (reader.has(cfmName))
-                reader.warning(cfmName, "ignored: " + springName + " and " + dampingName +
-                                            " set ERP and CFM");
+        result.erp = reader.number(erpName, Need::Optional);
+        result.cfm = reader.number(cfmName, Need::Optional);
+        return result;
+    }
+    if (*spring <= 0) {
+        reader.error(springName,
+                     "expected a spring constant greater than zero, found " + formatNumber(*spring));
+        return result;
+    }
+    // Spring and damping: ERP = h ks / (h ks + kd), CFM = 1 / (h ks + kd). Spring and ERP:
+    // CFM = ERP / (h ks).
+    std::optional<double> damping = reader.number(dampingName, Need::Optional), erp;
+    if (damping) {
+        if (*damping < 0) {
+            reader.error(dampingName, "expected a damping constant of zero or more, found " +
+                                          formatNumber(*damping));
             return result;
         }
-        auto erp = reader.number(erpName, Need::Optional);
+        for (const std::string &ignored : {erpName, cfmName})
+            if (reader.has(ignored))
+                reader.warning(ignored, "ignored: " + springName + " and " + dampingName +
+                                            " set ERP and CFM");
+    } else {
+        erp = reader.number(erpName, Need::Optional);
         if (!erp) {
-            reader.error(springName, springName + " needs " + dampingName + " or " + erpName +
-                                         " beside it");
+            reader.error(springName,
+                         springName + " needs " + dampingName + " or " + erpName + " beside it");
             return result;
         }
-        result.erp = *erp;
-        result.cfm = *erp / (h * *spring);
         if (reader.has(cfmName))
             reader.warning(cfmName, "ignored: " + springName + " and " + erpName + " set CFM");
+    }
+    auto convert = [&](double h) {
+        ErpCfm c;
+        if (damping) {
+            c.erp = h * *spring / (h * *spring + *damping);
+            c.cfm = 1.0 / (h * *spring + *damping);
+        } else {
+            c.erp = *erp;
+            c.cfm = *erp / (h * *spring);
+        }
+        return c;
+    };
+    result = convert(conversionStepSize);
+    if (conversionStepSize == integrationStepSize)
+        return result;
+    // Before GLOBAL, GaitSym 2014 converted with a step of 0. Where that gives an infinite or
+    // undefined ERP or CFM (no damping beside the spring), GaitSym 2014 could not run the model,
+    // and the manual's conversion with GLOBAL's step stands.
+    if (std::isfinite(*result.erp) && std::isfinite(*result.cfm)) {
+        if (!firstBeforeGlobalConversion)
+            firstBeforeGlobalConversion = {reader.where(springName), reader.name()};
         return result;
     }
-    if (reader.has(dampingName)) {
-        reader.error(dampingName, dampingName + " needs " + springName + " beside it");
-        return result;
-    }
-    result.erp = reader.number(erpName, Need::Optional);
-    result.cfm = reader.number(cfmName, Need::Optional);
-    return result;
+    reader.warning(springName, "GaitSym 2014 converted this element's spring constants with a "
+                               "step size of 0 (the element comes before GLOBAL), which gives an "
+                               "infinite constraint force mixing; they are converted with "
+                               "GLOBAL's IntegrationStepSize instead");
+    return convert(integrationStepSize);
 }
 
 const BodyDescription *ModelDescription::findBody(const std::string &id) const

@@ -43,6 +43,11 @@ public:
     const ParseOptions &options;
     bool oldStyleInputs = true;
     double integrationStepSize = 0; // known before any element is parsed (GLOBAL is read first)
+    // The step size that converts spring and damping constants to ERP and CFM: GaitSym 2014's 0
+    // for elements placed before GLOBAL (without the global-first correction), else GLOBAL's.
+    double conversionStepSize = 0;
+    // The first element before GLOBAL whose spring constants were converted with a step of 0.
+    std::optional<std::pair<SourceLocation, std::string>> firstBeforeGlobalConversion;
     // Meshes read for Density bodies by resolved path (each file is read once), or the error.
     std::map<std::string, std::pair<std::optional<TriangleMesh>, std::string>> meshes;
 

@@ -21,6 +21,16 @@ void parseGlobal(ParseContext &ctx, ElementReader &r)
             g.integrationStepSize = *h;
     }
     ctx.integrationStepSize = g.integrationStepSize;
+    ctx.conversionStepSize = g.integrationStepSize;
+    if (auto v = r.text("Corrections", Need::Optional)) {
+        std::string error;
+        if (auto set = parseCorrections(*v, error))
+            ctx.model.corrections = *set;
+        else
+            r.error("Corrections", error);
+    }
+    if (ctx.options.corrections)
+        ctx.model.corrections = *ctx.options.corrections;
     if (auto v = r.vector3("GravityVector", Need::Required))
         g.gravity = *v;
 

@@ -280,11 +280,6 @@ void parseMuscle(ParseContext &ctx, ElementReader &r, size_t elementIndex)
             m.activationRate = *v;
         if (auto v = r.number("StartActivation", Need::Optional))
             m.startActivation = *v;
-        if (m.serialStrainModel != m.parallelStrainModel)
-            ctx.compatibilityWarning(r, "SerialStrainModel",
-                                     "the serial element uses SerialStrainModel (GaitSym 2014 "
-                                     "used the parallel element's model)",
-                                     "MinettiAlexanderComplete serial strain model");
         break;
     case MuscleType::UmbergerGerritsenMartin:
         positive("PCA", m.pca);

@@ -153,6 +153,9 @@ bool Simulation::writeModelState(const std::string &path, ModelStateForm form, b
             removeAttribute(attributes, "OutputModelStateAtTime");
             removeAttribute(attributes, "OutputModelStateAtCycle");
             removeAttribute(attributes, "AbortAfterModelStateOutput");
+            // The corrections in force by name, so that a --corrections override survives a
+            // reload and a correction added later does not change the saved model.
+            setAttribute(attributes, "Corrections", m_description.corrections.text());
         } else if (e.name == "BODY") {
             if (const Body *b = findBody(id)) {
                 const Eigen::Matrix3d &I = b->description().inertia;

@@ -90,7 +90,9 @@ Simulation::Simulation(const ModelDescription &description, const SimulationOpti
     sortById(m_geoms);
     auto bodyLookup = [this](const std::string &id) { return findBody(id); };
     for (const auto &m : description.muscles)
-        m_muscles.push_back(createMuscle(m, createStrap(m.id + "Strap", m.strap, bodyLookup)));
+        m_muscles.push_back(createMuscle(
+            m, createStrap(m.id + "Strap", m.strap, bodyLookup, description.corrections),
+            description.corrections));
     sortById(m_muscles);
     for (const auto &r : description.reporters) {
         switch (r.type) {
@@ -139,15 +141,17 @@ Simulation::Simulation(const ModelDescription &description, const SimulationOpti
     sortById(m_dataTargets);
     for (const auto &c : description.controllers) {
         if (c.type == ControllerType::PIDMuscleLength) {
-            m_controllers.push_back(
-                std::make_unique<PIDMuscleLengthController>(c, findMuscle(c.muscleID)));
+            m_controllers.push_back(std::make_unique<PIDMuscleLengthController>(
+                c, findMuscle(c.muscleID), description.corrections));
         } else {
-            const DataTarget *target = nullptr;
+            DataTarget *target = nullptr;
             for (const auto &t : m_dataTargets)
                 if (t->id() == c.dataTargetID)
                     target = t.get();
             m_targetControllers.push_back(std::make_unique<PIDTargetMatchController>(
-                c, findMuscle(c.muscleID), target, [this] { return m_time; }));
+                c, findMuscle(c.muscleID), target, [this] { return m_time; },
+                description.corrections,
+                [this](const std::string &message) { m_runMessages.push_back(message); }));
         }
     }
     sortById(m_controllers);

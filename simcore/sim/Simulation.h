@@ -117,6 +117,10 @@ public:
     {
         return m_controllers;
     }
+    const std::vector<std::unique_ptr<PIDTargetMatchController>> &targetControllers() const
+    {
+        return m_targetControllers;
+    }
     Muscle *findMuscle(const std::string &id) const;
     // The cycle time of the last cyclic driver in the file (for OutputModelStateAtCycle).
     double cycleTime() const { return m_cycleTime; }

@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include <initializer_list>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,15 @@ inline std::string globalElement(const std::string &extra = "",
            "TimeLimit=\"0\" MechanicalEnergyLimit=\"0\" MetabolicEnergyLimit=\"0\" "
            "DistanceTravelledBodyID=\"Ball\" FitnessType=\"" + fitness + "\" " +
            extra + "/>\n";
+}
+
+// A set of corrections, for the tests that check a corrected number.
+inline CorrectionSet correctionSet(std::initializer_list<Correction> list)
+{
+    CorrectionSet set;
+    for (Correction c : list)
+        set.add(c);
+    return set;
 }
 
 inline std::string model(const std::string &body, const std::string &global = globalElement())

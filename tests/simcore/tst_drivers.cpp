@@ -42,9 +42,11 @@ std::string forearm(const std::string &extra)
 }
 
 // Loads the forearm model with extra elements, in gravity, the forearm as the fitness body.
-std::unique_ptr<Simulation> loadForearm(const std::string &extra)
+// The forearm with the extra elements, under GLOBAL Corrections (none: GaitSym 2014's numbers).
+std::unique_ptr<Simulation> loadForearm(const std::string &extra,
+                                        const std::string &corrections = "none")
 {
-    std::string global = globalElement();
+    std::string global = globalElement("Corrections=\"" + corrections + "\"");
     global.replace(global.find("\"Ball\""), 6, "\"Forearm\"");
     return load(model(forearm(extra), global));
 }
@@ -67,7 +69,8 @@ struct ControllerRun {
     bool loaded = false;
 };
 
-// The controller holding the flexor at 0.96 × NominalLength (0.24 m). With loadRate > 0 an
+// The controller holding the flexor at 0.96 × NominalLength (0.24 m), restarting from the current
+// error (pid-restart, as docs/compatibility.md's table was measured). With loadRate > 0 an
 // antagonist under the elbow ("Load") pulls the forearm down harder and harder: its activation
 // rises linearly from 0 at loadRate per second, so the flexor's activation has to keep rising.
 ControllerRun runController(double kp, double ki, double kd, double settle, double duration,
@@ -90,7 +93,7 @@ ControllerRun runController(double kp, double ki, double kd, double settle, doub
  DurationValuePairs="0 0 100 )xml" +
                  QString::number(100 * loadRate, 'g', 17).toStdString() + R"xml("/>
 )xml";
-    auto sim = loadForearm(extra);
+    auto sim = loadForearm(extra, "pid-restart");
     ControllerRun result;
     if (!sim)
         return result;
@@ -228,18 +231,29 @@ private slots:
         QVERIFY(std::abs(d.value(0) - 2.6) < 1e-12);
     }
 
+    void pidMuscleLengthControllerFollowsTheGaitSym2014Rule_data()
+    {
+        QTest::addColumn<QString>("corrections");
+        QTest::newRow("gaitsym2014") << "none";
+        QTest::newRow("pid-restart") << "pid-restart";
+    }
+
     void pidMuscleLengthControllerFollowsTheGaitSym2014Rule()
     {
         // Replayed step by step from the strap length the controller sees (that of the previous
         // step): e = setpoint − L / NominalLength, I += e h, D = (e − e_prev) / h, activation =
-        // clamp(previous − (Kp e + Ki I + Kd D), 0, 1); I and e_prev restart when the
-        // setpoint changes (here at t = 0.2 s, from a Step driver).
+        // clamp(previous − (Kp e + Ki I + Kd D), 0, 1); I and e_prev restart at the first step
+        // and when the setpoint changes (here at t = 0.2 s, from a Step driver): e_prev to 0 as
+        // in GaitSym 2014, or to e with the pid-restart correction.
+        QFETCH(QString, corrections);
+        const bool fromCurrentError = corrections == "pid-restart";
         const double kp = 0.002, ki = 0.01, kd = 0.001, nominal = 0.25, h = 1e-4;
         auto sim = loadForearm(R"(
 <CONTROLLER ID="Hold" Type="PIDMuscleLength" MuscleID="Flexor" NominalLength="0.25" Kp="0.002"
  Ki="0.01" Kd="0.001"/>
 <DRIVER ID="Target" Type="Step" Target="Hold" DurationValuePairs="0 0.96 0.2 0.98"/>
-)");
+)",
+                               corrections.toStdString());
         QVERIFY(sim);
         const Driver &driver = driverOf(*sim, "Target");
         const auto &controller = *sim->controllers()[0];
@@ -252,7 +266,7 @@ private slots:
             if (n == 0 || sp != setpoint) {
                 setpoint = sp;
                 integral = 0;
-                previousError = error;
+                previousError = fromCurrentError ? error : 0.0;
                 ++resets;
             }
             integral += error * h;
@@ -266,6 +280,57 @@ private slots:
         QCOMPARE(resets, 2);
         QVERIFY2(worst < 1e-12, qPrintable(QString::number(worst)));
         QVERIFY(std::abs(muscle.activation() - activation) < 1e-12);
+    }
+
+    void pidRestartKicksByKdErrorOverTheStep()
+    {
+        // Only Kd. On the step the setpoint changes (at t = 0.05 s, from 1.02 to 1.0), GaitSym
+        // 2014 restarts from a previous error of 0, so the derivative term is e/h and the
+        // activation moves by −Kd·e/h; pid-restart restarts from the current error, D = 0, and
+        // the activation does not move. Here e ≈ −0.02 (the muscle 2% long), so GaitSym 2014's
+        // kick raises the activation by about 0.2·Kd/h, and nothing clamps it.
+        const double kd = 1e-5, nominal = 0.25, h = 1e-4;
+        const char *elements = R"(
+<CONTROLLER ID="Hold" Type="PIDMuscleLength" MuscleID="Flexor" NominalLength="0.25" Kp="0"
+ Ki="0" Kd="1e-5"/>
+<DRIVER ID="Target" Type="Step" Target="Hold" DurationValuePairs="0 1.02 0.05 1.0"/>
+)";
+        // The change of activation on the restart step, and Kd·e/h for that step's error.
+        struct Kick {
+            double change = 1e300, kdErrorOverH = 0;
+        };
+        auto kickAtTheChange = [&](const std::string &corrections) {
+            Kick kick;
+            auto sim = loadForearm(elements, corrections);
+            if (!sim)
+                return kick;
+            const Driver &driver = driverOf(*sim, "Target");
+            const auto &controller = *sim->controllers()[0];
+            const Strap &strap = sim->muscles()[0]->strap();
+            double setpoint = driver.value(0);
+            for (int n = 0; n < 1000; ++n) {
+                const double sp = driver.value(sim->time());
+                const double error = sp - strap.length() / nominal;
+                const double before = controller.activation();
+                sim->step();
+                if (n > 0 && sp != setpoint) {
+                    kick.change = controller.activation() - before;
+                    kick.kdErrorOverH = kd * error / h;
+                    return kick;
+                }
+                setpoint = sp;
+            }
+            return kick;
+        };
+        const Kick gaitsym2014 = kickAtTheChange("none");
+        const Kick corrected = kickAtTheChange("pid-restart");
+        QVERIFY2(gaitsym2014.kdErrorOverH < -1e-3,
+                 qPrintable(QString::number(gaitsym2014.kdErrorOverH)));
+        QVERIFY2(std::abs(gaitsym2014.change + gaitsym2014.kdErrorOverH) <
+                     1e-12 * std::abs(gaitsym2014.kdErrorOverH),
+                 qPrintable(QString("%1 %2").arg(gaitsym2014.change, 0, 'g', 17)
+                                .arg(-gaitsym2014.kdErrorOverH, 0, 'g', 17)));
+        QCOMPARE(corrected.change, 0.0);
     }
 
     void pidMuscleLengthControllerHoldsTheTargetLength()

@@ -217,6 +217,50 @@ private slots:
         QVERIFY(std::abs(off->dataTargets()[0]->interpolatedError(off->time())) > 0.3);
     }
 
+    void pidTargetMatchErrorIsAgainstValueNumberIntT()
+    {
+        // A body welded at z = 1; a Scalar ZP target at 0, 0.5, 1 and 1.5 s of 0.2 … 0.8 m, so
+        // error = 1 − target. GaitSym 2014 takes value number (int)t: 0.2 for t in [0, 1),
+        // 0.4 for [1, 2), 0.8 for [3, 4), and 0 past the list's end (t >= 4), with one message.
+        // pid-target-interpolated interpolates (held at the ends): at 0.7 s 0.48, at 1.2 s 0.68.
+        const std::string elements = R"(<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0"
+ Position="0 0 1" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Weld" Type="Fixed" Body1ID="Ball" Body2ID="World"/>
+<BODY ID="Arm" Mass="1" MOI="0.001 0.01 0.01 0 0 0" Position="0.15 0 1" Quaternion="1 0 0 0"
+ LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<MUSCLE ID="Flexor" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="Ball"
+ Origin="Ball 0 0 0.3" InsertionBodyID="Arm" Insertion="Arm -0.05 0 0" PCA="0.001"
+ FibreLength="0.2" ForcePerUnitArea="300000" VMaxFactor="8" ActivationK="0.17"/>
+<DATATARGET ID="Height" Type="Scalar" TargetID="Ball" DataType="ZP" TargetTimes="0 0.5 1 1.5"
+ TargetValues="0.2 0.4 0.6 0.8"/>
+<CONTROLLER ID="Pid" Type="PIDTargetMatch" MuscleID="Flexor" DataTargetID="Height" Kp="1"
+ Ki="0" Kd="0"/>
+)";
+        auto gaitsym2014 = load(model(elements, globalElement()));
+        auto corrected =
+            load(model(elements, globalElement("Corrections=\"pid-target-interpolated\"")));
+        QVERIFY(gaitsym2014 && corrected);
+        const auto &a = *gaitsym2014->targetControllers()[0];
+        const auto &b = *corrected->targetControllers()[0];
+        const std::pair<double, double> byValueNumber[] = {
+            {0, 0.8}, {0.7, 0.8}, {0.99, 0.8}, {1.0, 0.6}, {1.2, 0.6}, {2.5, 0.4}, {3.9, 0.2}};
+        for (const auto &[t, error] : byValueNumber)
+            QVERIFY2(std::abs(a.error(t) - error) < 1e-15,
+                     qPrintable(QString("t %1: %2, expected %3").arg(t).arg(a.error(t)).arg(error)));
+        QVERIFY(gaitsym2014->runMessages().empty());
+        QCOMPARE(a.error(4.0), 0.0);
+        QCOMPARE(a.error(7.5), 0.0);
+        QCOMPARE(gaitsym2014->runMessages().size(), size_t(1));
+        QVERIFY2(gaitsym2014->runMessages()[0].find("no value number 4") != std::string::npos,
+                 gaitsym2014->runMessages()[0].c_str());
+        const std::pair<double, double> interpolated[] = {
+            {0, 0.8}, {0.7, 0.52}, {1.2, 0.32}, {2.5, 0.2}, {4.0, 0.2}};
+        for (const auto &[t, error] : interpolated)
+            QVERIFY2(std::abs(b.error(t) - error) < 1e-12,
+                     qPrintable(QString("t %1: %2, expected %3").arg(t).arg(b.error(t)).arg(error)));
+        QVERIFY(corrected->runMessages().empty());
+    }
+
     void kinematicsRoundTripReplaysThePoses()
     {
         QTemporaryDir dir;

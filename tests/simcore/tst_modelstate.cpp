@@ -51,9 +51,10 @@ private:
     // tendon is sized with 1 mm (TendonLength -1), the Complete one has damped elements. (No
     // Fixed joint: ODE's fixed joint keeps the relative pose of its bodies at its creation, which
     // a model-state file does not carry, so a reloaded weld would not hold quite the same pose.)
-    static std::string musclesOnAForearm()
+    // Every muscle type, a PID controller and drivers, with GLOBAL Corrections as given.
+    static std::string musclesOnAForearm(const std::string &corrections)
     {
-        std::string global = globalElement();
+        std::string global = globalElement("Corrections=\"" + corrections + "\"");
         global.replace(global.find("\"Ball\""), 6, "\"Forearm\"");
         return model(R"(
 <BODY ID="Base" Mass="2" MOI="0.02 0.02 0.002 0 0 0" Position="World 0 0 1"
@@ -143,9 +144,10 @@ private:
 
     // Runs the muscle model to 0.5 s, writes its state in the given form, reloads it with
     // --continue-time and runs on to 1 s; returns the worst differences from the straight run.
-    static Differences continueMusclesFromState(ModelStateForm form)
+    static Differences continueMusclesFromState(ModelStateForm form,
+                                                const std::string &corrections)
     {
-        auto straight = load(musclesOnAForearm());
+        auto straight = load(musclesOnAForearm(corrections));
         if (!straight)
             return {1e300, 1e300, 1e300};
         run(*straight, 5000);
@@ -153,7 +155,7 @@ private:
 
         QTemporaryDir dir;
         const std::string path = dir.filePath("muscles.xml").toStdString();
-        auto first = load(musclesOnAForearm());
+        auto first = load(musclesOnAForearm(corrections));
         run(*first, 5000);
         std::string message;
         if (!first->writeModelState(path, form, false, message)) {
@@ -214,11 +216,21 @@ private slots:
         QCOMPARE(fresh.time(), 0.0);
     }
 
+    void muscleStatesContinueTheRun_data()
+    {
+        // GaitSym 2014's computations (the default) and every correction.
+        QTest::addColumn<QString>("corrections");
+        QTest::newRow("gaitsym2014") << "none";
+        QTest::newRow("corrected") << "all";
+    }
+
     void muscleStatesContinueTheRun()
     {
+        QFETCH(QString, corrections);
+        const std::string set = corrections.toStdString();
         // The model does something worth continuing: every muscle pulls in the second half and
         // the forearm swings.
-        auto sim = load(musclesOnAForearm());
+        auto sim = load(musclesOnAForearm(set));
         QVERIFY(sim);
         run(*sim, 5000);
         const Trace t = trace(*sim, 5000);
@@ -255,7 +267,7 @@ private slots:
         // World form: the bodies are placed exactly where they were and every muscle's state is
         // restored, so the first step after the reload gives exactly the straight run's
         // tensions and the run goes on as the straight one.
-        const Differences world = continueMusclesFromState(ModelStateForm::World);
+        const Differences world = continueMusclesFromState(ModelStateForm::World, set);
         QVERIFY2(world.firstTension == 0, qPrintable(QString::number(world.firstTension)));
         QVERIFY2(world.position < 1e-6, qPrintable(QString::number(world.position)));
         // The hinges keep the small separation of their anchors that they had when saved
@@ -266,14 +278,18 @@ private slots:
         // they start up to the joints' constraint errors (~1e-9 m) from the saved pose; the
         // first step's tensions come from the saved strap lengths and velocities, so they need
         // only agree closely, not exactly; the closed joint errors then change the run slightly.
-        const Differences relative = continueMusclesFromState(ModelStateForm::Relative);
+        const Differences relative = continueMusclesFromState(ModelStateForm::Relative, set);
         qInfo("muscle state continuation: world %.3g %.3g %.3g, relative %.3g %.3g %.3g "
               "(first-step tension, tension, position)",
               world.firstTension, world.tension, world.position, relative.firstTension,
               relative.tension, relative.position);
+        // Under GaitSym 2014's PID restart the controller's setpoint (a linearly interpolated
+        // Cyclic driver) changes every step and each restart kicks by Kd·e/h, a gain of 10 on
+        // the error per step, so those small differences grow about ten times more.
+        const double tolerance = set == "none" ? 1e-5 : 1e-6;
         QVERIFY2(relative.firstTension < 1e-9, qPrintable(QString::number(relative.firstTension)));
-        QVERIFY2(relative.tension < 1e-6, qPrintable(QString::number(relative.tension)));
-        QVERIFY2(relative.position < 1e-6, qPrintable(QString::number(relative.position)));
+        QVERIFY2(relative.tension < tolerance, qPrintable(QString::number(relative.tension)));
+        QVERIFY2(relative.position < tolerance, qPrintable(QString::number(relative.position)));
     }
 
     void worldFormRoundTripsToo()

@@ -9,6 +9,7 @@
 #include "model/muscles/MinettiAlexanderMuscle.h"
 #include "model/muscles/UmbergerGerritsenMartinMuscle.h"
 
+#include <array>
 #include <cmath>
 
 using namespace gaitsym;
@@ -43,11 +44,12 @@ struct Rig {
     }
 };
 
-Rig makeRig(const MuscleDescription &d, double length) {
+// The muscle at a held length, computing as GaitSym 2014 did unless corrections are given.
+Rig makeRig(const MuscleDescription &d, double length, const CorrectionSet &corrections = {}) {
     auto strap = std::make_unique<HeldStrap>();
     HeldStrap *raw = strap.get();
     raw->target = length;
-    Rig rig{createMuscle(d, std::move(strap)), raw};
+    Rig rig{createMuscle(d, std::move(strap), corrections), raw};
     rig.muscle->lateInitialise();
     return rig;
 }
@@ -170,9 +172,11 @@ private slots:
 
         // Complete: the tendon (0.25 m, 1% strain at Fmax) stretches 1.5 mm, so the fibre sits
         // 1.5% short of optimal and f0 = Fmax(1 − 4·0.015²/1) = 0.9991 Fmax.
+        // Starting where the passive forces balance (mac-start-fibre); GaitSym 2014's start is
+        // tested in startingFibreLengthIsGaitSym2014sMidpoint.
         MuscleDescription cd = minettiAlexander(MuscleType::MinettiAlexanderComplete);
         cd.serialStrainAtFmax = 0.01;
-        Rig complete = makeRig(cd, 0.35);
+        Rig complete = makeRig(cd, 0.35, correctionSet({Correction::MacStartFibre}));
         complete.hold(0.6, 1e-4, 5000);
         auto *c = static_cast<MinettiAlexanderCompleteMuscle *>(complete.muscle.get());
         // GaitSym 2014's tolerance of 1e-8 m on lpe leaves a force residual of up to
@@ -239,18 +243,27 @@ private slots:
             d.parallelStrainAtFmax = 0.3;
             d.serialStrainModel = serial;
             d.parallelStrainModel = parallel;
-            Rig rig = makeRig(d, 0.3);
+            // With mac-serial-strain the serial element follows SerialStrainModel; GaitSym 2014
+            // (the default) gave it the parallel element's model.
+            Rig rig = makeRig(d, 0.3, correctionSet({Correction::MacSerialStrain}));
+            Rig rig2014 = makeRig(d, 0.3);
             auto *c = static_cast<MinettiAlexanderCompleteMuscle *>(rig.muscle.get());
+            auto *c2014 = static_cast<MinettiAlexanderCompleteMuscle *>(rig2014.muscle.get());
             const double serialExpected = serial == StrainModel::Linear ? 150 : 75;
             const double parallelExpected = parallel == StrainModel::Linear ? 150 : 75;
-            // The serial element follows SerialStrainModel (not the parallel model, as 2014 did).
             QVERIFY2(
                 near(c->serialElement().forceAtExtension(0.02 * 0.2), serialExpected, 1e-12),
                 qPrintable(numbers(c->serialElement().forceAtExtension(0.004), serialExpected)));
-            QVERIFY(
-                near(c->parallelElement().forceAtExtension(0.15 * 0.1), parallelExpected, 1e-12));
-            QVERIFY(near(c->serialElement().forceAtExtension(0.04 * 0.2), 300, 1e-12));
-            QCOMPARE(c->serialElement().forceAtExtension(-0.001), 0.0);
+            QVERIFY2(near(c2014->serialElement().forceAtExtension(0.02 * 0.2), parallelExpected,
+                          1e-12),
+                     qPrintable(numbers(c2014->serialElement().forceAtExtension(0.004),
+                                        parallelExpected)));
+            for (auto *m : {c, c2014}) {
+                QVERIFY(near(m->parallelElement().forceAtExtension(0.15 * 0.1), parallelExpected,
+                             1e-12));
+                QVERIFY(near(m->serialElement().forceAtExtension(0.04 * 0.2), 300, 1e-12));
+                QCOMPARE(m->serialElement().forceAtExtension(-0.001), 0.0);
+            }
         }
 
         // UGM (Fmax 250 N), stretched 10 mm beyond tendon + lopt at the start: the stretch is
@@ -288,7 +301,9 @@ private slots:
         ext.muscle->setActivation(0, 1e-4);
         QVERIFY(std::abs(e->tension()) < 1e-9);
 
-        Rig complete = makeRig(minettiAlexander(MuscleType::MinettiAlexanderComplete), 0.35);
+        // (MinettiAlexanderComplete starts with a slack tendon only with mac-start-fibre.)
+        Rig complete = makeRig(minettiAlexander(MuscleType::MinettiAlexanderComplete), 0.35,
+                               correctionSet({Correction::MacStartFibre}));
         auto *c = static_cast<MinettiAlexanderCompleteMuscle *>(complete.muscle.get());
         QVERIFY(near(c->serialElement().slackLength, 0.25, 1e-14));
         QVERIFY(std::abs(c->state().lse - c->serialElement().slackLength) < 1e-15);
@@ -363,8 +378,9 @@ private slots:
     void ugmHeatRatesMatchTheirEquationsAtThreeOperatingPoints() {
         // FT 40%, vmax_FT 12 lopt/s. By hand: Ȧ = 1.28·40 + 25 = 76.2 W/kg;
         // vmax_ST = 12·0.05^0.3 = 4.885086; α_S(ST) = 4·25/4.885086 = 20.47047;
-        // α_S(FT) = 153/12 = 12.75; α_L = 4·α_S(ST) = 81.88188; mass 0.10597 kg.
-        Rig rig = makeRig(umberger(), 0.35);
+        // α_S(FT) = 153/12 = 12.75; α_L = 4·α_S(ST) = 81.88188; mass 0.10597 kg. (The
+        // paper's percentage, with ugm-heat; GaitSym 2014's proportion is tested below.)
+        Rig rig = makeRig(umberger(), 0.35, correctionSet({Correction::UgmHeat}));
         auto *u = static_cast<UmbergerGerritsenMartinMuscle *>(rig.muscle.get());
         QVERIFY(near(u->activationMaintenanceCoefficient(), 76.2, 1e-12));
         QVERIFY(near(u->mass(), 0.10597, 1e-12));
@@ -404,7 +420,7 @@ private slots:
         MuscleDescription reverse = umberger();
         reverse.allowReverseWork = true;
         reverse.aerobic = false;
-        Rig reverseRig = makeRig(reverse, 0.35);
+        Rig reverseRig = makeRig(reverse, 0.35, correctionSet({Correction::UgmHeat}));
         auto *ur = static_cast<UmbergerGerritsenMartinMuscle *>(reverseRig.muscle.get());
         const double anaerobic = (42.91813 + 31.44264) * 0.10597 - 0.1 * 100;
         QVERIFY2(near(ur->metabolicPowerFrom(ur->energyRates(0.2, 0.6, 0.11, 0.1, 0.96, 100)),
@@ -412,6 +428,109 @@ private slots:
                  qPrintable(numbers(
                      ur->metabolicPowerFrom(ur->energyRates(0.2, 0.6, 0.11, 0.1, 0.96, 100)),
                      anaerobic)));
+    }
+
+    void ugmHeatRatesUseTheProportionAsGaitSym2014Did() {
+        // GaitSym 2014 (no ugm-heat) puts the proportion 0.4 where the paper has 40%:
+        // Ȧ = 1.28·0.4 + 25 = 25.512 W/kg, and the shortening heat is weighted 1 − 0.004 slow
+        // and 0.004 fast. At point 2 above (u 0.5, a 0.4, 2 lopt/s shortening at 0.9 lopt):
+        // Ȧ = 25.512·0.5^0.6; Ṡ = (α_S(ST)·2·0.996 + 12.75·2·0.004)·0.5².
+        Rig rig = makeRig(umberger(), 0.35);
+        auto *u = static_cast<UmbergerGerritsenMartinMuscle *>(rig.muscle.get());
+        QVERIFY(near(u->activationMaintenanceCoefficient(), 25.512, 1e-12));
+        const double slowShortening = 4 * 25 / (12 * std::pow(0.05, 0.3));
+        const auto r = u->energyRates(0.5, 0.4, 0.09, -0.2, 0.96, 100);
+        const double maintenance = 25.512 * std::pow(0.5, 0.6);
+        const double shortening = (slowShortening * 2 * 0.996 + 12.75 * 2 * 0.004) * 0.25;
+        QVERIFY2(near(r.activationMaintenance, maintenance, 1e-12),
+                 qPrintable(numbers(r.activationMaintenance, maintenance)));
+        QVERIFY2(near(r.shorteningLengthening, shortening, 1e-12),
+                 qPrintable(numbers(r.shorteningLengthening, shortening)));
+    }
+
+    void completeStartsHalfwayAsGaitSym2014Did() {
+        // Strap 0.35 m, tendon slack 0.25 m (TendonLength -1), FibreLength 0.1 m, Width 1: the
+        // shortest fibre is 0.1·(1 − 1/2) = 0.05 m and the longest 0.35 − 0.25 = 0.1 m, so
+        // GaitSym 2014 starts at 0.075 m and the first step's fibre velocity is
+        // (lpe − 0.075)/h. mac-start-fibre starts where the passive forces balance: 0.1 m.
+        const double h = 1e-4;
+        MuscleDescription d = minettiAlexander(MuscleType::MinettiAlexanderComplete);
+        Rig gaitsym2014 = makeRig(d, 0.35);
+        Rig corrected = makeRig(d, 0.35, correctionSet({Correction::MacStartFibre}));
+        auto *a = static_cast<MinettiAlexanderCompleteMuscle *>(gaitsym2014.muscle.get());
+        auto *b = static_cast<MinettiAlexanderCompleteMuscle *>(corrected.muscle.get());
+        QCOMPARE(a->state().lpe, 0.075);
+        QVERIFY(near(b->state().lpe, 0.1, 1e-14));
+        gaitsym2014.muscle->setActivation(0.5, h);
+        corrected.muscle->setActivation(0.5, h);
+        QVERIFY2(near(a->state().vce, (a->state().lpe - 0.075) / h, 1e-12),
+                 qPrintable(numbers(a->state().vce, (a->state().lpe - 0.075) / h)));
+        QVERIFY(near(b->state().vce, (b->state().lpe - 0.1) / h, 1e-9));
+        // The spike: the fibre is pulled out towards its balance at hundreds of m/s.
+        QVERIFY2(a->state().vce > 10, qPrintable(QString::number(a->state().vce)));
+        QVERIFY(std::abs(b->state().vce) < 1);
+        // InitialFibreLength decides the start in both modes.
+        d.initialFibreLength = 0.09;
+        Rig given = makeRig(d, 0.35);
+        QCOMPARE(static_cast<MinettiAlexanderCompleteMuscle *>(given.muscle.get())->state().lpe,
+                 0.09);
+    }
+
+    void completePmechIsMinusTensionTimesVelocityAsGaitSym2014Wrote() {
+        // The dump's PMECH (column 25 of 26) beside tension (22) and velocity (24).
+        auto pmech = [&](const CorrectionSet &corrections) {
+            MuscleDescription d = minettiAlexander(MuscleType::MinettiAlexanderComplete);
+            Rig rig = makeRig(d, 0.35, corrections);
+            rig.hold(0.5, 1e-4, 100);
+            rig.moveTo(0.352, 1e-4); // lengthening at 20 m/s
+            rig.muscle->setActivation(0.5, 1e-4);
+            std::string row;
+            rig.muscle->dumpRow(row, 0);
+            const QStringList columns = QString::fromStdString(row).split('\t');
+            return std::array<double, 3>{columns[21].toDouble(), columns[23].toDouble(),
+                                         columns[24].toDouble()};
+        };
+        const auto [tension, velocity, gaitsym2014] = pmech({});
+        const auto corrected = pmech(correctionSet({Correction::MacPmechSign}));
+        QVERIFY(tension > 1 && std::abs(velocity - 20) < 1e-9);
+        QCOMPARE(gaitsym2014, -tension * velocity);
+        QCOMPARE(corrected[2], velocity * tension);
+        QCOMPARE(corrected[0], tension);
+    }
+
+    void extendedWithoutParallelSpringSpikesOnItsFirstStepAsGaitSym2014Did() {
+        // No parallel spring: GaitSym 2014 takes the first step's fibre velocity against a
+        // previous fibre length of −1 m, vce = (lpe + 1)/h ≈ 1.1e4 m/s, and does not cap the
+        // lengthening force: Fce = a·F0·(1.8 − 0.8(1 + v)/(1 − 7.56 v/k)), v = −vce/VMax, just
+        // above the capped 1.8·a·F0 = 270 N (F0 300 N, a 0.5, VMax 1 m/s, k 0.17).
+        // mae-first-step starts from the starting fibre length (0.1 m) and caps at VMax.
+        const double h = 1e-4, a = 0.5, f0 = 300, k = 0.17;
+        MuscleDescription d = minettiAlexander(MuscleType::MinettiAlexanderExtended);
+        d.parallelStrainAtFmax = 0;
+        Rig gaitsym2014 = makeRig(d, 0.35);
+        Rig corrected = makeRig(d, 0.35, correctionSet({Correction::MaeFirstStep}));
+        auto *e = static_cast<MinettiAlexanderExtendedMuscle *>(gaitsym2014.muscle.get());
+        auto *c = static_cast<MinettiAlexanderExtendedMuscle *>(corrected.muscle.get());
+        QVERIFY(near(e->fibreLength(), 0.1, 1e-14));
+        gaitsym2014.muscle->setActivation(a, h);
+        corrected.muscle->setActivation(a, h);
+        QVERIFY2(near(e->contractileVelocity(), (e->fibreLength() + 1) / h, 1e-12),
+                 qPrintable(numbers(e->contractileVelocity(), (e->fibreLength() + 1) / h)));
+        const double v = -e->contractileVelocity() / 1.0;
+        const double uncapped = a * f0 * (1.8 - 0.8 * (1 + v) / (1 - 7.56 * v / k));
+        QVERIFY2(near(e->tension(), uncapped, 1e-9), qPrintable(numbers(e->tension(), uncapped)));
+        QVERIFY(e->tension() > 1.8 * a * f0 + 1);
+        // Corrected: no spike (the fibre barely moves from 0.1 m) and never above 1.8·a·F0.
+        QVERIFY2(std::abs(c->contractileVelocity()) < 10,
+                 qPrintable(QString::number(c->contractileVelocity())));
+        QVERIFY(c->tension() <= 1.8 * a * f0 + 1e-9);
+        // With a parallel spring both modes start alike.
+        MuscleDescription p = minettiAlexander(MuscleType::MinettiAlexanderExtended);
+        Rig withSpring = makeRig(p, 0.35);
+        Rig withSpringCorrected = makeRig(p, 0.35, correctionSet({Correction::MaeFirstStep}));
+        withSpring.muscle->setActivation(a, h);
+        withSpringCorrected.muscle->setActivation(a, h);
+        QCOMPARE(withSpring.muscle->tension(), withSpringCorrected.muscle->tension());
     }
 
     void dampedSpringTensionFollowsStrainAndStrainRate() {

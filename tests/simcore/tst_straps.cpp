@@ -26,10 +26,11 @@ std::string body(const std::string &id, const std::string &position,
 }
 
 // Loads the elements in zero gravity, with the first BODY as the fitness body.
-std::unique_ptr<Simulation> loadWithoutGravity(const std::string &elements) {
+std::unique_ptr<Simulation> loadWithoutGravity(const std::string &elements,
+                                               const std::string &corrections = "none") {
     const size_t idStart = elements.find("ID=\"") + 4;
     const std::string firstBody = elements.substr(idStart, elements.find('"', idStart) - idStart);
-    std::string global = globalElement("", "0 0 0");
+    std::string global = globalElement("Corrections=\"" + corrections + "\"", "0 0 0");
     global.replace(global.find("\"Ball\""), 6, "\"" + firstBody + "\"");
     return load(model(elements, global));
 }
@@ -478,12 +479,12 @@ private slots:
     }
 
     void cylinderWrapReactionDoesVirtualWorkForTurnsOfItsBody() {
-        auto sim = loadWithoutGravity(forceModel());
+        // With wrap-reaction the cylinder's body takes the rope's pull at the tangent points.
+        auto sim = loadWithoutGravity(forceModel(), "wrap-reaction");
         QVERIFY(sim);
         Strap &strap = strapOf(*sim, "Wrap");
         Body &cylinder = bodyOf(*sim, "C");
-        // The reaction acts at the tangent points (GaitSym 2014 put it on the axis at the middle
-        // of the arc's height, which is exact only for turns about lines along the axis).
+        QCOMPARE(strap.forcePoints().size(), size_t(4));
         const Eigen::Vector3d axis = Eigen::Vector3d(0.1, -0.15, 1).normalized();
         const Eigen::Vector3d onAxis(0, 0.02, 0);
         for (const auto &pivot : {Eigen::Vector3d(0.2, -0.3, 0.4), Eigen::Vector3d(-0.4, 0.1, 0)}) {
@@ -497,6 +498,54 @@ private slots:
                                    Eigen::Vector3d(axis.cross(Eigen::Vector3d::UnitY()))}) {
             const VirtualWork w = virtualWork(strap, cylinder, onAxis, across);
             QVERIFY2(w.agrees(), qPrintable(w.text()));
+        }
+    }
+
+    void cylinderWrapReactionIsOneForceOnTheAxisAsGaitSym2014Applied() {
+        // GaitSym 2014 (the default): one force −T(u_origin + u_insertion) on the axis at the
+        // middle of the two tangent points' heights. It is the sum of the tangent-point forces
+        // (so turns about lines along the axis do the same virtual work), and it misses their
+        // moment about that axis point, D = Σ (t_k − P) × d_k, for turns across the axis, so
+        // the length change there differs from the moment's prediction by exactly −across · D.
+        auto gaitsym2014 = loadWithoutGravity(forceModel());
+        auto corrected = loadWithoutGravity(forceModel(), "wrap-reaction");
+        QVERIFY(gaitsym2014 && corrected);
+        Strap &strap = strapOf(*gaitsym2014, "Wrap");
+        Strap &exact = strapOf(*corrected, "Wrap");
+        Body &cylinder = bodyOf(*gaitsym2014, "C");
+        strap.calculate(0);
+        exact.calculate(0);
+        QCOMPARE(strap.forcePoints().size(), size_t(3));
+        QVERIFY(static_cast<CylinderWrapStrap &>(strap).wrapping());
+        QVERIFY2(std::abs(strap.length() - exact.length()) < 1e-12,
+                 qPrintable(QString::number(strap.length() - exact.length())));
+        const StrapForcePoint &p = strap.forcePoints()[2];
+        const StrapForcePoint &t1 = exact.forcePoints()[2], &t2 = exact.forcePoints()[3];
+        QCOMPARE(p.body, &cylinder);
+        QVERIFY((p.direction - (t1.direction + t2.direction)).norm() < 1e-12);
+        // On the axis (given in world coordinates), at the middle height of the tangent points.
+        const Eigen::Vector3d axis = Eigen::Vector3d(0.1, -0.15, 1).normalized();
+        const Eigen::Vector3d centre(0, 0.02, 0);
+        const Eigen::Vector3d offset = p.point - centre;
+        QVERIFY2((offset - offset.dot(axis) * axis).norm() < 1e-12,
+                 qPrintable(QString::number((offset - offset.dot(axis) * axis).norm())));
+        QVERIFY(std::abs(offset.dot(axis) -
+                         0.5 * ((t1.point - centre).dot(axis) + (t2.point - centre).dot(axis))) <
+                1e-12);
+        for (const auto &pivot : {Eigen::Vector3d(0.2, -0.3, 0.4), Eigen::Vector3d(-0.4, 0.1, 0)}) {
+            const VirtualWork w = virtualWork(strap, cylinder, pivot, axis);
+            QVERIFY2(w.agrees(), qPrintable(w.text()));
+        }
+        const Eigen::Vector3d missing =
+            (t1.point - p.point).cross(t1.direction) + (t2.point - p.point).cross(t2.direction);
+        for (const auto &across : {Eigen::Vector3d(axis.cross(Eigen::Vector3d::UnitX())),
+                                   Eigen::Vector3d(axis.cross(Eigen::Vector3d::UnitY()))}) {
+            const Eigen::Vector3d a = across.normalized();
+            const VirtualWork w = virtualWork(strap, cylinder, p.point, a);
+            const double gap = w.measured - w.predicted;
+            QVERIFY2(std::abs(gap + a.dot(missing)) < 1e-6,
+                     qPrintable(QString("%1 %2").arg(gap).arg(-a.dot(missing))));
+            QVERIFY2(std::abs(gap) > 0.02 * std::abs(w.measured), qPrintable(w.text()));
         }
     }
 };

@@ -54,7 +54,8 @@
           ContactMaxCorrectingVel="0.5" ContactSurfaceLayer="0.0002" StepType="WorldStep"
           AllowInternalCollisions="false" AllowConnectedCollisions="false" BMR="0"
           TimeLimit="3" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
-          FitnessType="DistanceTravelled" DistanceTravelledBodyID="Pelvis"/>
+          FitnessType="DistanceTravelled" DistanceTravelledBodyID="Pelvis"
+          Corrections="all"/>
   <ENVIRONMENT Plane="0 0 1 0"/>
   <BODY ID="Pelvis" Mass="30" MOI="0.6 0.3 0.6 0 0 0" Density="-1"
         Position="World -0.021090 0.000000 0.882005" Quaternion="World 1 0 0 0"

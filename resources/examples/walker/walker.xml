@@ -33,7 +33,8 @@
           ContactMaxCorrectingVel="0.5" ContactSurfaceLayer="0.0002" StepType="WorldStep"
           AllowInternalCollisions="false" AllowConnectedCollisions="false" BMR="0"
           TimeLimit="5" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
-          FitnessType="DistanceTravelled" DistanceTravelledBodyID="Pelvis"/>
+          FitnessType="DistanceTravelled" DistanceTravelledBodyID="Pelvis"
+          Corrections="all"/>
   <!-- Ground: 3 degree slope through the origin, downhill towards +X. -->
   <ENVIRONMENT Plane="0.052300 0 0.998631 0"/>
   <!-- Bodies: the origin of each body is its centre of mass. -->

@@ -1,6 +1,8 @@
 // PIDMuscleLengthController: error = setpoint − length / NominalLength;
 // output = Kp e + Ki ∫e dt + Kd de/dt; activation = previous activation − output, in [0, 1].
-// The integral and the previous error restart whenever the setpoint changes (GaitSym 2014).
+// The integral and the previous error restart whenever the setpoint changes, and at the first
+// step. As in GaitSym 2014 the previous error restarts at 0, so the derivative term kicks by
+// Kd·e/dt on that step; with the pid-restart correction it restarts at the current error.
 #include "PIDMuscleLengthController.h"
 
 #include "PidTerms.h"
@@ -10,8 +12,10 @@
 namespace gaitsym {
 
 PIDMuscleLengthController::PIDMuscleLengthController(const ControllerDescription &d,
-                                                     Muscle *muscle)
-    : m_description(d), m_muscle(muscle)
+                                                     Muscle *muscle,
+                                                     const CorrectionSet &corrections)
+    : m_description(d), m_muscle(muscle),
+      m_restartFromCurrentError(corrections.has(Correction::PidRestart))
 {
     if (d.savedSetpoint) {
         m_started = true;
@@ -28,7 +32,7 @@ void PIDMuscleLengthController::setActivation(double setpoint, double dt)
     if (!m_started || setpoint != m_setpoint) {
         m_setpoint = setpoint;
         m_integral = 0;
-        m_previousError = error;
+        m_previousError = m_restartFromCurrentError ? error : 0.0;
         m_started = true;
     }
     const double output = pidOutput(m_description, error, dt, m_integral, m_previousError);

@@ -9,7 +9,8 @@ namespace gaitsym {
 
 class PIDMuscleLengthController : public Drivable {
 public:
-    PIDMuscleLengthController(const ControllerDescription &description, Muscle *muscle);
+    PIDMuscleLengthController(const ControllerDescription &description, Muscle *muscle,
+                              const CorrectionSet &corrections);
     const std::string &id() const { return m_description.id; }
     const ControllerDescription &description() const { return m_description; }
     Muscle *muscle() const { return m_muscle; }
@@ -29,6 +30,7 @@ private:
     Muscle *m_muscle;
     double m_setpoint = 0;
     bool m_started = false;
+    bool m_restartFromCurrentError = false; // pid-restart; GaitSym 2014 restarts from 0
     double m_integral = 0, m_previousError = 0, m_activation = 0;
 };
 

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitsym {
@@ -44,6 +45,8 @@ public:
     // interpolated at time t (held at the ends).
     double errorAt(size_t k) const { return error(&m_description.values[k * width()]); }
     double interpolatedError(double time) const;
+    // True the first time it is asked: whoever reads past the end of the values reports it once.
+    bool claimOutOfRangeReport() { return !std::exchange(m_outOfRangeReported, true); }
 
     // The sum of this target's scores so far (for the run summary).
     double totalScore() const { return m_totalScore; }
@@ -65,6 +68,7 @@ protected:
     DataTargetSource m_source;
     std::optional<size_t> m_lastMatch;
     double m_totalScore = 0;
+    bool m_outOfRangeReported = false;
 };
 
 std::unique_ptr<DataTarget> createDataTarget(const DataTargetDescription &description,

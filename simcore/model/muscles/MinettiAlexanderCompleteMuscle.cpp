@@ -3,10 +3,14 @@
 //   f0 = Fmax·(1 − 4(lpe/FibreLength − 1)²/Width)                     (force-length, ≥ 0)
 //   Fce = a·f0·f(v), v = −vce/VMax in [−1, 1], f of eq. 1-2 (MinettiAlexanderMuscle)
 //   Fpe = kpe·x or kpe·x² (+ dpe·vce),  Fse = kse·x or kse·x² (+ dse·vse), each ≥ 0 and 0 when
-//   slack; the serial element uses SerialStrainModel (GaitSym 2014 used the parallel one).
+//   slack; the serial element uses ParallelStrainModel as in GaitSym 2014 (SerialStrainModel
+//   with the mac-serial-strain correction).
 //   dse = Fmax/(SerialStrainRateAtFmax·TendonLength), dpe likewise with FibreLength.
 //   vce = (lpe − lpe_previous)/dt, vse = dL/dt − vce; balance Fce = Fse − Fpe, lse = L − lpe,
 //   solved with Brent's method after a bracketing search outward from the previous lpe.
+// Without InitialFibreLength the fibre starts, as in GaitSym 2014, halfway between its shortest
+// and longest lengths (mac-start-fibre: where the passive forces balance). The dump's PMECH is
+// −tension × velocity as in GaitSym 2014 (mac-pmech-sign: velocity × tension).
 // Activation: He, Levine & Loeb (1991) first order (Nagano & Gerritsen 2001, eq. A2) with
 // τ = A + B·FastTwitchProportion, or a linear rate limit (ActivationRate).
 #include "MinettiAlexanderCompleteMuscle.h"
@@ -22,10 +26,14 @@
 namespace gaitsym {
 
 MinettiAlexanderCompleteMuscle::MinettiAlexanderCompleteMuscle(const MuscleDescription &d,
-                                                               std::unique_ptr<Strap> strap)
+                                                               std::unique_ptr<Strap> strap,
+                                                               const CorrectionSet &corrections)
     : Muscle(d, std::move(strap)), m_fmax(d.pca * d.forcePerUnitArea),
       m_vMax(d.fibreLength * d.vMaxFactor), m_k(d.activationK), m_width(d.width) {
-    m_serial.model = d.serialStrainModel;
+    m_serial.model = corrections.has(Correction::MacSerialStrain) ? d.serialStrainModel
+                                                                  : d.parallelStrainModel;
+    m_startAtRest = corrections.has(Correction::MacStartFibre);
+    m_pmechSign = corrections.has(Correction::MacPmechSign) ? 1 : -1;
     m_serial.slackLength = d.tendonLength;
     m_parallel.model = d.parallelStrainModel;
     m_parallel.slackLength = d.fibreLength;
@@ -60,7 +68,7 @@ void MinettiAlexanderCompleteMuscle::lateInitialise() {
     if (m_description.serialStrainRateAtFmax > 0)
         m_serialDamping = m_fmax / (m_description.serialStrainRateAtFmax * m_serial.slackLength);
     if (m_lastlpe <= 0)
-        m_lastlpe = restingFibreLength(m_length);
+        m_lastlpe = m_startAtRest ? restingFibreLength(m_length) : midpointFibreLength(m_length);
     m_state = Balance();
     m_state.lpe = m_lastlpe;
     m_state.lse = m_length - m_lastlpe;
@@ -74,6 +82,12 @@ double MinettiAlexanderCompleteMuscle::restingFibreLength(double length) const {
         return fibreIfTendonSlack;
     auto passive = [&](double lpe) { return m_serial.force(length - lpe) - m_parallel.force(lpe); };
     return findRootBrent(passive, m_parallel.slackLength, fibreIfTendonSlack, 1e-12);
+}
+
+double MinettiAlexanderCompleteMuscle::midpointFibreLength(double length) const {
+    const double shortest = std::max(m_parallel.slackLength * (1 - m_width / 2), 0.0);
+    const double longest = std::max(length - m_serial.slackLength, shortest);
+    return (shortest + longest) / 2;
 }
 
 double MinettiAlexanderCompleteMuscle::isometricForce(double lpe) const {
@@ -217,7 +231,7 @@ void MinettiAlexanderCompleteMuscle::dumpRow(std::string &row, double time) cons
                          m_tension,
                          m_strap->length(),
                          m_strap->velocity(),
-                         m_strap->velocity() * m_tension,
+                         m_pmechSign * (m_strap->velocity() * m_tension),
                          metabolicPower()})
         appendNumber(row, value);
 }

@@ -10,7 +10,7 @@ namespace gaitsym {
 class MinettiAlexanderCompleteMuscle : public Muscle {
 public:
     MinettiAlexanderCompleteMuscle(const MuscleDescription &description,
-                                   std::unique_ptr<Strap> strap);
+                                   std::unique_ptr<Strap> strap, const CorrectionSet &corrections);
     void lateInitialise() override;
     void setActivation(double activation, double dt) override;
     double activation() const override { return m_alpha; }
@@ -49,6 +49,9 @@ public:
 private:
     Balance evaluate(double lpe) const;
     double restingFibreLength(double length) const;
+    // GaitSym 2014's start (no mac-start-fibre): halfway between the shortest fibre,
+    // FibreLength·(1 − Width/2), and the longest, the strap length less the tendon's slack.
+    double midpointFibreLength(double length) const;
 
     double m_fmax, m_vMax, m_k, m_width;
     ElasticElement m_serial, m_parallel;
@@ -56,6 +59,8 @@ private:
     double m_tActivation = 0, m_tDeactivation = 0;
     double m_stimulation = 0, m_alpha = 0;
     bool m_alphaFromFirstStimulation = false;
+    bool m_startAtRest = false; // mac-start-fibre
+    double m_pmechSign = -1;    // mac-pmech-sign: +1; GaitSym 2014: −tension × velocity
     // Inputs of the balance for the current step.
     double m_length = 0, m_velocity = 0, m_dt = 0, m_lastlpe = -1;
     Balance m_state;

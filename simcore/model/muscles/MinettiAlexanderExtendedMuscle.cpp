@@ -7,6 +7,9 @@
 //   v = −vce/VMax, vce = (lpe − lpe_previous)/dt;  balance Fse = Fce + Fpe, lse = L − lpe.
 // Activation (He, Levine & Loeb 1991; Nagano & Gerritsen 2001, eq. A2):
 //   da/dt = (u − a)·(u/τact + (1 − u)/τdeact), with a floor of 0.001.
+// Without a parallel spring, GaitSym 2014 (and this class without the mae-first-step correction)
+// leaves the previous fibre length at −1 m for the first step, whose fibre velocity is then
+// (lpe + 1)/dt, and does not cap lengthening at VMax (behaviour notes 9.3).
 #include "MinettiAlexanderExtendedMuscle.h"
 
 #include "MinettiAlexanderMuscle.h"
@@ -19,9 +22,11 @@
 namespace gaitsym {
 
 MinettiAlexanderExtendedMuscle::MinettiAlexanderExtendedMuscle(const MuscleDescription &d,
-                                                               std::unique_ptr<Strap> strap)
+                                                               std::unique_ptr<Strap> strap,
+                                                               const CorrectionSet &corrections)
     : Muscle(d, std::move(strap)), m_f0(d.pca * d.forcePerUnitArea),
-      m_vMax(d.fibreLength * d.vMaxFactor), m_k(d.activationK) {
+      m_vMax(d.fibreLength * d.vMaxFactor), m_k(d.activationK),
+      m_forceVelocity(&MinettiAlexanderMuscle::forceVelocity) {
     // GaitSym 2014 sizes the tendon's stiffness with 1 mm when TendonLength <= 0 (even when the
     // slack length is later taken from the starting pose); kept for compatibility.
     const double tendonForStiffness = d.tendonLength > 0 ? d.tendonLength : 0.001;
@@ -35,6 +40,10 @@ MinettiAlexanderExtendedMuscle::MinettiAlexanderExtendedMuscle(const MuscleDescr
         m_previousFibreLength = d.initialFibreLength;
     if (d.activationKinetics && d.startActivation)
         m_activation = *d.startActivation;
+    if (m_parallelStiffness == 0 && !corrections.has(Correction::MaeFirstStep)) {
+        m_firstStepFromMinusOne = true;
+        m_forceVelocity = &MinettiAlexanderMuscle::forceVelocityUncappedLengthening;
+    }
 }
 
 void MinettiAlexanderExtendedMuscle::lateInitialise() {
@@ -56,6 +65,9 @@ void MinettiAlexanderExtendedMuscle::lateInitialise() {
     }
     m_fibreLength = m_previousFibreLength;
     m_serialLength = length - m_fibreLength;
+    // GaitSym 2014 set the starting fibre length but not the previous one.
+    if (m_firstStepFromMinusOne && m_description.initialFibreLength <= 0)
+        m_previousFibreLength = -1;
 }
 
 void MinettiAlexanderExtendedMuscle::setActivation(double activation, double dt) {
@@ -80,8 +92,7 @@ void MinettiAlexanderExtendedMuscle::setActivation(double activation, double dt)
     auto imbalance = [&](double lpe) {
         const double fse = m_serialStiffness * (length - lpe - m_serialSlack);
         const double v = -contractileVelocity(lpe) / m_vMax;
-        return fse - parallel(lpe) -
-               m_activation * m_f0 * MinettiAlexanderMuscle::forceVelocity(v, m_k);
+        return fse - parallel(lpe) - m_activation * m_f0 * m_forceVelocity(v, m_k);
     };
     double lpe;
     const double tendonSlackFibre = length - m_serialSlack;

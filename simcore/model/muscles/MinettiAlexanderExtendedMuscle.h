@@ -9,7 +9,7 @@ namespace gaitsym {
 class MinettiAlexanderExtendedMuscle : public Muscle {
 public:
     MinettiAlexanderExtendedMuscle(const MuscleDescription &description,
-                                   std::unique_ptr<Strap> strap);
+                                   std::unique_ptr<Strap> strap, const CorrectionSet &corrections);
     void lateInitialise() override;
     void setActivation(double activation, double dt) override;
     double activation() const override { return m_activation; }
@@ -48,6 +48,10 @@ private:
     double m_fibreLength = 0, m_serialLength = 0;
     double m_contractileForce = 0, m_parallelForce = 0, m_serialForce = 0;
     double m_contractileVelocity = 0;
+    // GaitSym 2014 without a parallel spring (no mae-first-step): the first step's fibre
+    // velocity is taken against a previous length of −1 m, and lengthening is not capped.
+    bool m_firstStepFromMinusOne = false;
+    double (*m_forceVelocity)(double, double);
 };
 
 } // namespace gaitsym

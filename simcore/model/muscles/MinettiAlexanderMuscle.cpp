@@ -31,6 +31,13 @@ double MinettiAlexanderMuscle::forceVelocity(double v, double k)
     return 1.8 - 0.8 * (1 + v) / (1 - 7.56 * v / k);
 }
 
+double MinettiAlexanderMuscle::forceVelocityUncappedLengthening(double v, double k)
+{
+    if (v >= 0)
+        return forceVelocity(v, k);
+    return 1.8 - 0.8 * (1 + v) / (1 - 7.56 * v / k);
+}
+
 double MinettiAlexanderMuscle::sigma(double v)
 {
     v = std::clamp(v, -1.0, 1.0);

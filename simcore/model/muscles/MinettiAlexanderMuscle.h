@@ -20,6 +20,9 @@ public:
     // Minetti & Alexander (1997), eq. 1 and 2: tension per unit isometric force at a shortening
     // speed v (positive when shortening), for v in units of VMax and the shape constant k.
     static double forceVelocity(double relativeShortening, double k);
+    // As forceVelocity, with lengthening beyond VMax not capped (eq. 2 for any v < 0), as
+    // GaitSym 2014's MinettiAlexanderExtended without a parallel spring computes it.
+    static double forceVelocityUncappedLengthening(double relativeShortening, double k);
     // Minetti & Alexander (1997), eq. 3: metabolic power per unit (F0 VMax) at full activation.
     static double sigma(double relativeShortening);
 

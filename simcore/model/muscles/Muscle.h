@@ -61,7 +61,10 @@ protected:
     bool m_driven = false;
 };
 
+// The muscle of the description's type, computing as GaitSym 2014 did except where a
+// correction in force says otherwise.
 std::unique_ptr<Muscle> createMuscle(const MuscleDescription &description,
-                                     std::unique_ptr<Strap> strap);
+                                     std::unique_ptr<Strap> strap,
+                                     const CorrectionSet &corrections);
 
 } // namespace gaitsym

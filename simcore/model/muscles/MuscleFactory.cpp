@@ -9,17 +9,21 @@
 
 namespace gaitsym {
 
-std::unique_ptr<Muscle> createMuscle(const MuscleDescription &d, std::unique_ptr<Strap> strap)
+std::unique_ptr<Muscle> createMuscle(const MuscleDescription &d, std::unique_ptr<Strap> strap,
+                                     const CorrectionSet &corrections)
 {
     switch (d.type) {
     case MuscleType::MinettiAlexander:
         return std::make_unique<MinettiAlexanderMuscle>(d, std::move(strap));
     case MuscleType::MinettiAlexanderExtended:
-        return std::make_unique<MinettiAlexanderExtendedMuscle>(d, std::move(strap));
+        return std::make_unique<MinettiAlexanderExtendedMuscle>(d, std::move(strap),
+                                                                corrections);
     case MuscleType::MinettiAlexanderComplete:
-        return std::make_unique<MinettiAlexanderCompleteMuscle>(d, std::move(strap));
+        return std::make_unique<MinettiAlexanderCompleteMuscle>(d, std::move(strap),
+                                                                corrections);
     case MuscleType::UmbergerGerritsenMartin:
-        return std::make_unique<UmbergerGerritsenMartinMuscle>(d, std::move(strap));
+        return std::make_unique<UmbergerGerritsenMartinMuscle>(d, std::move(strap),
+                                                               corrections);
     case MuscleType::DampedSpring:
         return std::make_unique<DampedSpringMuscle>(d, std::move(strap));
     }

@@ -27,7 +27,8 @@ constexpr double eccentricSlopeFactor = 2.0;    // Nagano & Gerritsen (2001): Sl
 } // namespace
 
 UmbergerGerritsenMartinMuscle::UmbergerGerritsenMartinMuscle(const MuscleDescription &d,
-                                                             std::unique_ptr<Strap> strap)
+                                                             std::unique_ptr<Strap> strap,
+                                                             const CorrectionSet &corrections)
     : Muscle(d, std::move(strap)), m_fmax(d.forcePerUnitArea * d.pca), m_lopt(d.fibreLength),
       m_width(d.width), m_mass(d.pca * d.fibreLength * d.muscleDensity), m_vmaxFast(d.vMaxFactor),
       m_fastTwitch(d.fastTwitchProportion) {
@@ -41,7 +42,11 @@ UmbergerGerritsenMartinMuscle::UmbergerGerritsenMartinMuscle(const MuscleDescrip
     // Heat coefficients (W/kg) from the fibre-type percentage (eq. 5-7, Umberger's Fortran):
     // activation/maintenance 1.28·%FT + 25; shortening 4·25/vmax_ST for slow fibres and
     // 1·153/vmax_FT for fast ones, with vmax_ST = vmax_FT·0.05^0.3; lengthening 4× the slow.
-    m_amh = 1.28 * percentFast + 25;
+    // GaitSym 2014 (without the ugm-heat correction) put the proportion where the paper has the
+    // percentage: 1.28·FT + 25, and shortening heat weighted by 1 − FT/100 and FT/100.
+    const bool percentage = corrections.has(Correction::UgmHeat);
+    m_amh = 1.28 * (percentage ? percentFast : ft) + 25;
+    m_shorteningFastShare = percentage ? ft : ft / 100;
     m_vmaxSlow = m_vmaxFast * std::pow(0.05, 0.3);
     m_shortSlow = 4 * 25 / m_vmaxSlow;
     m_shortFast = 153 / m_vmaxFast;
@@ -142,7 +147,7 @@ UmbergerGerritsenMartinMuscle::energyRates(double u, double a, double lce, doubl
     const double lengthScale = longFibre ? fiso : 1.0;
     EnergyRates r;
     r.activationMaintenance = (longFibre ? 0.4 * m_amh + 0.6 * m_amh * fiso : m_amh) * eamh;
-    const double fastFraction = m_fastTwitch;
+    const double fastFraction = m_shorteningFastShare;
     if (vceRelative <= 0) {
         const double slow = std::min(-m_shortSlow * vceRelative * lengthScale * eash,
                                      m_shortSlow * m_vmaxSlow * eash);

@@ -10,7 +10,7 @@ namespace gaitsym {
 class UmbergerGerritsenMartinMuscle : public Muscle {
 public:
     UmbergerGerritsenMartinMuscle(const MuscleDescription &description,
-                                  std::unique_ptr<Strap> strap);
+                                  std::unique_ptr<Strap> strap, const CorrectionSet &corrections);
     void lateInitialise() override;
     void setActivation(double activation, double dt) override;
     double activation() const override { return m_activation; }
@@ -51,6 +51,9 @@ public:
 private:
     double m_fmax, m_lopt, m_width, m_mass, m_vmaxFast;
     double m_fastTwitch; // proportion (0-1)
+    // The fast fibres' share of the shortening heat: the proportion (ugm-heat), or GaitSym
+    // 2014's proportion / 100.
+    double m_shorteningFastShare;
     double m_arel, m_brel, m_tActivation, m_tDeactivation;
     double m_amh, m_vmaxSlow, m_shortSlow, m_shortFast, m_lengthening, m_aerobicFactor;
     ElasticElement m_serial, m_parallel;

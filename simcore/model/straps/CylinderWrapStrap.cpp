@@ -3,10 +3,16 @@
 // tangent length is d sin φ with φ = acos(r / d). The path leaves the origin anticlockwise about
 // +Z, runs along the surface over the arc angle ρ = α2 − α1 (taken in [0, 2π)), and the height
 // changes at a constant slope, so the wrapped length is √((l1 + r ρ + l2)² + Δz²). There is no
-// wrap when ρ > π (the 180° limit) or ρ ≈ 0: the path is the straight line. The cylinder's body
-// takes the rope's pull at the two tangent points, −T u_origin and −T u_insertion: the same net
-// force as GaitSym 2014's single force on the axis, with the moment a frictionless rope really
-// exerts (GaitSym 2014's on-axis force is exact only for turns about lines along the axis).
+// wrap when ρ > π (the 180° limit) or ρ ≈ 0: the path is the straight line.
+// Two computations of it:
+// - GaitSym 2014's (the default): the frame by quaternions and the tangent points by angles, as
+//   GaitSym 2014 computes them, and the cylinder's body takes −T (u_origin + u_insertion) on the
+//   axis at the middle of the arc's height. Long runs are chaotic enough that rounding alone
+//   moves their last digits, so this keeps GaitSym 2014's arithmetic as well as its formulas.
+// - wrap-reaction: the cylinder's body takes the rope's pull at the two tangent points,
+//   −T u_origin and −T u_insertion: the same net force, with the moment a frictionless rope
+//   really exerts (the on-axis force is exact only for turns about lines along the axis). This
+//   computation uses rotation matrices and finds the tangent points without trigonometry.
 #include "CylinderWrapStrap.h"
 
 #include <cmath>
@@ -31,14 +37,17 @@ Eigen::Vector3d fromWorld(const Eigen::Matrix3d &frame, const Eigen::Vector3d &w
 CylinderWrapStrap::CylinderWrapStrap(std::string id, StrapAttachment origin,
                                      StrapAttachment insertion, Body *cylinderBody,
                                      const Eigen::Vector3d &centre,
-                                     const Eigen::Quaterniond &orientation, double radius)
+                                     const Eigen::Quaterniond &orientation, double radius,
+                                     Reaction reaction)
     : Strap(std::move(id)), m_origin(origin), m_insertion(insertion),
       m_cylinderBody(cylinderBody), m_centre(centre),
-      m_axes(orientation.normalized().toRotationMatrix()), m_radius(radius)
+      m_orientation(orientation.normalized()), m_axes(m_orientation.toRotationMatrix()),
+      m_radius(radius), m_reaction(reaction)
 {
     if (m_radius < 0)
         m_axes.col(1) = -m_axes.col(1);
-    m_forcePoints.resize(4);
+    // Origin, insertion, and one point (on the axis) or two (the tangent points) on the cylinder.
+    m_forcePoints.resize(m_reaction == Reaction::OnAxis ? 3 : 4);
 }
 
 bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r,
@@ -86,7 +95,104 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
     return true;
 }
 
+bool CylinderWrapStrap::wrapByAngles(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r,
+                                     Wrap &out)
+{
+    const double d1 = std::hypot(o.x(), o.y());
+    const double d2 = std::hypot(i.x(), i.y());
+    if (d1 <= r || d2 <= r)
+        return false;
+    const double phi1 = std::acos(r / d1), phi2 = std::acos(r / d2);
+    const double l1 = d1 * std::sin(phi1), l2 = d2 * std::sin(phi2);
+    const double alpha1 = std::atan2(o.y(), o.x()) + phi1;
+    const double alpha2 = std::atan2(i.y(), i.x()) - phi2;
+    double rho = alpha2 - alpha1;
+    while (rho < 0)
+        rho += 2 * M_PI;
+    while (rho > 2 * M_PI)
+        rho -= 2 * M_PI;
+    if (rho > M_PI || rho < 1e-10) {
+        const Eigen::Vector3d line = i - o;
+        out.length = line.norm();
+        out.originDirection = line / out.length;
+        out.insertionDirection = -out.originDirection;
+        out.arc = 0;
+        return true;
+    }
+    const double c = r * rho;
+    const double dx = l1 + c + l2, dz = i.z() - o.z();
+    const double z1 = o.z() + l1 / dx * dz;
+    const double z2 = z1 + c / dx * dz;
+    out.t1 = Eigen::Vector3d(r * std::cos(alpha1), r * std::sin(alpha1), z1);
+    out.t2 = Eigen::Vector3d(r * std::cos(alpha2), r * std::sin(alpha2), z2);
+    out.originDirection = (out.t1 - o).normalized();
+    out.insertionDirection = (out.t2 - i).normalized();
+    out.arc = rho;
+    out.length = std::sqrt(dx * dx + dz * dz);
+    return true;
+}
+
 double CylinderWrapStrap::computeGeometry()
+{
+    return m_reaction == Reaction::OnAxis ? computeAsGaitSym2014() : computeWithTangentReaction();
+}
+
+double CylinderWrapStrap::computeAsGaitSym2014()
+{
+    const Eigen::Vector3d oWorld = m_origin.world(), iWorld = m_insertion.world();
+    m_path = {oWorld, iWorld};
+    // The cylinder's frame in the world; a negative radius mirrors it (y → −y), which turns the
+    // wrap the other way.
+    const Eigen::Quaterniond bodyQ = m_cylinderBody ? m_cylinderBody->orientation().normalized()
+                                                    : Eigen::Quaterniond::Identity();
+    const Eigen::Vector3d bodyP =
+        m_cylinderBody ? m_cylinderBody->position() : Eigen::Vector3d::Zero();
+    const Eigen::Quaterniond q = bodyQ * m_orientation;
+    const Eigen::Vector3d centre = bodyP + bodyQ * m_centre;
+    const double mirror = m_radius < 0 ? -1.0 : 1.0;
+    auto toCylinder = [&](const Eigen::Vector3d &w) {
+        Eigen::Vector3d c = q.conjugate() * (w - centre);
+        c.y() *= mirror;
+        return c;
+    };
+    auto toWorldDirection = [&](Eigen::Vector3d c) {
+        c.y() *= mirror;
+        return Eigen::Vector3d(q * c);
+    };
+    Wrap w;
+    if (!wrapByAngles(toCylinder(oWorld), toCylinder(iWorld), std::abs(m_radius), w)) {
+        // An end inside the cylinder: no force, the length is kept.
+        m_wrapping = false;
+        m_forcePoints[0] = {m_origin.body, oWorld, Eigen::Vector3d::Zero()};
+        m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
+        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        return m_lastLength;
+    }
+    m_wrapping = w.arc > 0;
+    m_lastLength = w.length;
+    const Eigen::Vector3d uo = toWorldDirection(w.originDirection);
+    const Eigen::Vector3d ui = toWorldDirection(w.insertionDirection);
+    m_forcePoints[0] = {m_origin.body, oWorld, uo};
+    m_forcePoints[1] = {m_insertion.body, iWorld, ui};
+    if (!m_wrapping) {
+        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        return w.length;
+    }
+    const Eigen::Vector3d onAxis(0, 0, 0.5 * (w.t1.z() + w.t2.z()));
+    m_forcePoints[2] = {m_cylinderBody, Eigen::Vector3d(centre + toWorldDirection(onAxis)),
+                        -(uo + ui)};
+    // The drawn arc, in the mirrored frame's terms.
+    m_frame = q.toRotationMatrix();
+    m_frame.col(1) *= mirror;
+    m_frameCentre = centre;
+    m_t1 = w.t1;
+    m_arc = w.arc;
+    m_z1 = w.t1.z();
+    m_z2 = w.t2.z();
+    return w.length;
+}
+
+double CylinderWrapStrap::computeWithTangentReaction()
 {
     const Eigen::Vector3d oWorld = m_origin.world(), iWorld = m_insertion.world();
     m_path = {oWorld, iWorld};

@@ -8,11 +8,15 @@ namespace gaitsym {
 
 class CylinderWrapStrap : public Strap {
 public:
+    // Where the cylinder's body takes the rope's pull: GaitSym 2014's single force on the axis
+    // at the middle of the arc's height, or (the wrap-reaction correction) the pull at each
+    // tangent point.
+    enum class Reaction { OnAxis, AtTangentPoints };
     // The cylinder's centre and orientation are in its body's frame (axis = local Z). A
     // negative radius wraps the other way round.
     CylinderWrapStrap(std::string id, StrapAttachment origin, StrapAttachment insertion,
                       Body *cylinderBody, const Eigen::Vector3d &centre,
-                      const Eigen::Quaterniond &orientation, double radius);
+                      const Eigen::Quaterniond &orientation, double radius, Reaction reaction);
     bool wrapping() const { return m_wrapping; }
     // The drawn path: the origin, the arc in 16 segments, the insertion (built on demand).
     const std::vector<Eigen::Vector3d> &path() const override;
@@ -28,17 +32,27 @@ public:
         double arc = 0;
     };
     static bool wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r, Wrap &out);
+    // The same wrap computed by angles (acos, atan2, cos, sin), as GaitSym 2014 computes it.
+    static bool wrapByAngles(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r,
+                             Wrap &out);
 
 protected:
     double computeGeometry() override;
 
 private:
+    double computeAsGaitSym2014();
+    double computeWithTangentReaction();
+
     StrapAttachment m_origin, m_insertion;
     Body *m_cylinderBody;
     Eigen::Vector3d m_centre;
-    // The cylinder's axes in its body's frame (columns), Y negated for a negative radius.
+    // The cylinder's orientation in its body's frame, and its axes (columns), Y negated for a
+    // negative radius.
+    Eigen::Quaterniond m_orientation;
     Eigen::Matrix3d m_axes;
     double m_radius;
+    Eigen::Quaterniond m_orientationQ;
+    Reaction m_reaction;
     bool m_wrapping = false;
     double m_lastLength = 0;
     // The last wrap, for the drawn path: the cylinder frame in the world and the arc.

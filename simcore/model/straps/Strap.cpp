@@ -58,7 +58,8 @@ void Strap::dumpRows(std::string &out, double time, double tension) const
 }
 
 std::unique_ptr<Strap> createStrap(const std::string &id, const StrapDescription &d,
-                                   const std::function<Body *(const std::string &)> &findBody)
+                                   const std::function<Body *(const std::string &)> &findBody,
+                                   const CorrectionSet &corrections)
 {
     auto attachment = [&](const AttachmentDescription &a) {
         return StrapAttachment{findBody(a.bodyID), a.bodyID.empty() ? a.world : a.local};
@@ -76,7 +77,10 @@ std::unique_ptr<Strap> createStrap(const std::string &id, const StrapDescription
     case StrapType::CylinderWrap:
         return std::make_unique<CylinderWrapStrap>(id, attachment(d.origin), attachment(d.insertion),
                                                    findBody(d.cylinderBodyID), d.cylinderPosition,
-                                                   d.cylinderOrientation, d.cylinderRadius);
+                                                   d.cylinderOrientation, d.cylinderRadius,
+                                                   corrections.has(Correction::WrapReaction)
+                                                       ? CylinderWrapStrap::Reaction::AtTangentPoints
+                                                       : CylinderWrapStrap::Reaction::OnAxis);
     case StrapType::TwoCylinderWrap:
         return std::make_unique<TwoCylinderWrapStrap>(
             id, attachment(d.origin), attachment(d.insertion), findBody(d.cylinderBodyID),

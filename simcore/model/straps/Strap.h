@@ -75,8 +75,10 @@ private:
     bool m_hasPrevious = false;
 };
 
-// Builds the strap of a muscle; body IDs are resolved through findBody (null for World).
+// Builds the strap of a muscle; body IDs are resolved through findBody (null for World). A
+// CylinderWrap's reaction follows the wrap-reaction correction.
 std::unique_ptr<Strap> createStrap(const std::string &id, const StrapDescription &description,
-                                   const std::function<Body *(const std::string &)> &findBody);
+                                   const std::function<Body *(const std::string &)> &findBody,
+                                   const CorrectionSet &corrections);
 
 } // namespace gaitsym
