@@ -109,9 +109,9 @@ void parseDocument(ModelDescription &model, const ParseOptions &options)
                 break;
             }
     }
-    if (ctx.firstBeforeGlobalConversion)
-        noteCorrection(model, Correction::GlobalFirst, ctx.firstBeforeGlobalConversion->first,
-                       ctx.firstBeforeGlobalConversion->second, "", "");
+    if (const auto &first = ctx.firstBeforeGlobalConversion)
+        noteCorrection(model, Correction::GlobalFirst, first->location, first->element, first->id,
+                       first->attribute);
     if (!model.diagnostics.hasErrors())
         noteCorrections(model);
     // IOCONTROL SanityCheckLeft/Right/Axis: warnings only, on the model as parsed.

@@ -301,7 +301,8 @@ ParseContext::ErpCfm ParseContext::erpCfm(ElementReader &reader, const std::stri
     // and the manual's conversion with GLOBAL's step stands.
     if (std::isfinite(*result.erp) && std::isfinite(*result.cfm)) {
         if (!firstBeforeGlobalConversion)
-            firstBeforeGlobalConversion = {reader.where(springName), reader.name()};
+            firstBeforeGlobalConversion =
+                Cited{reader.where(springName), reader.name(), reader.id(), springName};
         return result;
     }
     reader.warning(springName, "GaitSym 2014 converted this element's spring constants with a "

@@ -47,7 +47,11 @@ public:
     // for elements placed before GLOBAL (without the global-first correction), else GLOBAL's.
     double conversionStepSize = 0;
     // The first element before GLOBAL whose spring constants were converted with a step of 0.
-    std::optional<std::pair<SourceLocation, std::string>> firstBeforeGlobalConversion;
+    struct Cited {
+        SourceLocation location;
+        std::string element, id, attribute;
+    };
+    std::optional<Cited> firstBeforeGlobalConversion;
     // Meshes read for Density bodies by resolved path (each file is read once), or the error.
     std::map<std::string, std::pair<std::optional<TriangleMesh>, std::string>> meshes;
 

@@ -633,7 +633,8 @@ private slots:
         const QJsonObject o = doc.object();
         for (const char *key : {"program_version", "ode_version", "model_path", "model_sha256",
                                 "command_line", "genome", "score", "end_reason", "sim_time",
-                                "steps", "mechanical_energy", "metabolic_energy", "targets"})
+                                "steps", "mechanical_energy", "metabolic_energy", "targets",
+                                "corrections"})
             QVERIFY2(o.contains(key), key);
         QVERIFY(o["genome"].isNull());
         QCOMPARE(o["steps"].toInt(), stepsToPass(0.5, 1e-3));
@@ -802,24 +803,125 @@ private slots:
         QVERIFY(minZ > 0.6); // it lands on its feet and never falls
     }
 
+    void chimpanzeeEndsWhereGaitSym2014Ends_data()
+    {
+        QTest::addColumn<QStringList>("options");
+        QTest::addColumn<double>("score");
+        QTest::addColumn<double>("scoreTolerance");
+        QTest::addColumn<double>("mechanical");
+        QTest::addColumn<double>("metabolic");
+        QTest::addColumn<double>("energyTolerance");
+        // GaitSym 2014: score 0.325244, mechanical energy -30.2899 J, metabolic 51.4577 J. Its
+        // own code relinked against ODE 0.16 gives 0.32524, so a faithful run lands within 1e-4.
+        QTest::newRow("gaitsym2014") << QStringList() << 0.325244 << 1e-4 << -30.2899 << 51.4577
+                                     << 2e-4;
+        // Every correction (the wrap reaction is the one this model uses): the numbers this
+        // version gave before the default became GaitSym 2014's.
+        QTest::newRow("corrected") << QStringList{"--corrections", "all"} << 0.325111 << 1e-5
+                                   << -30.4630 << 51.4831 << 1e-5;
+    }
+
     void chimpanzeeEndsWhereGaitSym2014Ends()
     {
         // 13 bodies, 102 muscles on TwoPoint, NPoint and CylinderWrap straps, 12 cyclic drivers.
+        QFETCH(QStringList, options);
+        QFETCH(double, score);
+        QFETCH(double, scoreTolerance);
+        QFETCH(double, mechanical);
+        QFETCH(double, metabolic);
+        QFETCH(double, energyTolerance);
         const QString model = GAITSYM_SHARED_DIR "/models/chimpanzee/model.xml";
         if (!QFile::exists(model))
             QSKIP("the shared chimpanzee model is not present");
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", model}, dir.path());
+        const Run r = gaitsym(QStringList{"-c", model} + options, dir.path());
         QCOMPARE(r.exitCode, 0);
         const QString summary = lastSummaryLine(r.err);
-        // GaitSym 2014: score 0.325244, 10,001 steps, metabolic energy 51.4577 J.
         QCOMPARE(summaryValue(summary, "Steps:"), 10001.0);
-        QVERIFY2(std::abs(summaryValue(summary, "Score:") - 0.325244) < 0.01 * 0.325244,
+        auto near = [](double value, double expected, double relative) {
+            return std::abs(value - expected) <= relative * std::abs(expected);
+        };
+        QVERIFY2(near(summaryValue(summary, "Score:"), score, scoreTolerance), qPrintable(summary));
+        const double metabolicEnergy =
+            summary.section("Metabolic Energy: ", 1).section(' ', 0, 0).toDouble();
+        QVERIFY2(near(metabolicEnergy, metabolic, energyTolerance), qPrintable(summary));
+        QVERIFY2(near(summaryValue(summary, "Energy:"), mechanical, energyTolerance),
                  qPrintable(summary));
-        const double metabolic = summary.section("Metabolic Energy: ", 1).section(' ', 0, 0).toDouble();
-        QVERIFY2(std::abs(metabolic - 51.4577) < 0.02 * 51.4577, qPrintable(summary));
-        const double mechanical = summaryValue(summary, "Energy:");
-        QVERIFY2(std::abs(mechanical - -30.2899) < 0.02 * 30.2899, qPrintable(summary));
+        // One note for the 52 cylinder wraps in GaitSym 2014's mode, none corrected; --strict
+        // does not make notes errors.
+        const Run strict = gaitsym(QStringList{"--check", "--strict", "-c", model} + options);
+        QCOMPARE(strict.exitCode, 0);
+        QCOMPARE(strict.err.count(": note: "), options.isEmpty() ? 1 : 0);
+        QVERIFY2(strict.out.contains(options.isEmpty() ? "1 note(s); corrections: none"
+                                                       : "0 note(s); corrections: mac-start-fibre, "),
+                 qPrintable(strict.out));
+    }
+
+    void correctionsAreNamedInTheFileOrOnTheCommandLine()
+    {
+        QTemporaryDir dir;
+        // Names in any case, separated by commas and/or spaces; --check shows the set in force.
+        const QString model = writeModel(dir, "Corrections=\"UGM-Heat, pid-restart  wrap-reaction\"");
+        const Run check = gaitsym({"--check", "-c", model}, dir.path());
+        QCOMPARE(check.exitCode, 0);
+        QVERIFY2(check.out.contains("corrections: ugm-heat, pid-restart, wrap-reaction"),
+                 qPrintable(check.out));
+        // --corrections overrides the file; all is expanded to its names.
+        const Run overridden = gaitsym({"--check", "--corrections", "none", "-c", model}, dir.path());
+        QVERIFY2(overridden.out.contains("corrections: none"), qPrintable(overridden.out));
+        const Run all = gaitsym({"--check", "--corrections", "all", "-c", model}, dir.path());
+        QVERIFY2(all.out.contains("corrections: mac-start-fibre, mac-pmech-sign, mae-first-step, "
+                                  "ugm-heat, pid-restart, pid-target-interpolated, wrap-reaction, "
+                                  "mac-serial-strain, global-first"),
+                 qPrintable(all.out));
+        // An unknown name is a located error listing the known names; on the command line, an
+        // error naming the option.
+        const QString bad = writeModel(dir, "Corrections=\"wrap-reaction, wrap-reactions\"", "",
+                                       "bad.xml");
+        const Run refused = gaitsym({"--check", "-c", bad}, dir.path());
+        QCOMPARE(refused.exitCode, 1);
+        QVERIFY2(refused.err.contains("bad.xml:6:80: error: GLOBAL attribute Corrections: unknown "
+                                      "correction \"wrap-reactions\": expected none, all or names "
+                                      "from mac-start-fibre, mac-pmech-sign"),
+                 qPrintable(refused.err));
+        const Run badOption = gaitsym({"--check", "--corrections", "pid", "-c", model}, dir.path());
+        QCOMPARE(badOption.exitCode, 1);
+        QVERIFY2(badOption.err.contains("--corrections: unknown correction \"pid\""),
+                 qPrintable(badOption.err));
+    }
+
+    void correctionsInForceAreInTheSummaryAndTheModelState()
+    {
+        QTemporaryDir dir;
+        const QString model = writeModel(dir, "Corrections=\"all\"");
+        const Run r = gaitsym({"-c", model, "--corrections", "pid-restart,ugm-heat", "--summary",
+                               "run.json", "-t", "0.2", "-M", "state.xml"},
+                              dir.path());
+        QCOMPARE(r.exitCode, 0);
+        QFile f(dir.filePath("run.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonArray names = QJsonDocument::fromJson(f.readAll()).object()["corrections"].toArray();
+        QCOMPARE(names.size(), 2);
+        QCOMPARE(names[0].toString(), QString("ugm-heat"));
+        QCOMPARE(names[1].toString(), QString("pid-restart"));
+        // The model state's GLOBAL names the set in force, so the override survives a reload.
+        QFile state(dir.filePath("state.xml"));
+        QVERIFY(state.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(state.readAll());
+        QVERIFY2(text.contains("Corrections=\"ugm-heat pid-restart\""), qPrintable(text));
+        const Run reloaded = gaitsym({"--check", "-c", dir.filePath("state.xml")});
+        QVERIFY2(reloaded.out.contains("corrections: ugm-heat, pid-restart"), qPrintable(reloaded.out));
+        // None in force: the model state says so.
+        const Run none = gaitsym({"-c", model, "--corrections", "none", "-t", "0.2", "-M",
+                                  "none.xml", "--summary", "none.json"},
+                                 dir.path());
+        QCOMPARE(none.exitCode, 0);
+        QFile n(dir.filePath("none.xml"));
+        QVERIFY(n.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(n.readAll()).contains("Corrections=\"none\""));
+        QFile nj(dir.filePath("none.json"));
+        QVERIFY(nj.open(QIODevice::ReadOnly));
+        QCOMPARE(QJsonDocument::fromJson(nj.readAll()).object()["corrections"].toArray().size(), 0);
     }
 
     void bundledWalkerTakesAlternatingSteps()

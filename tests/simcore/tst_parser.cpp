@@ -278,6 +278,100 @@ private slots:
         QVERIFY(std::abs(d.geoms[0].softCFM - 1 / (h * k + c)) < 1e-15);
         QVERIFY(std::abs(d.geoms[1].softCFM - 0.4 / (h * k)) < 1e-15);
     }
+
+    void springConstantsBeforeGlobalUseAStepOfZeroAsGaitSym2014Did_data()
+    {
+        QTest::addColumn<QString>("corrections");
+        QTest::newRow("gaitsym2014") << "none";
+        QTest::newRow("global-first") << "global-first";
+    }
+
+    void springConstantsBeforeGlobalUseAStepOfZeroAsGaitSym2014Did()
+    {
+        // G comes before GLOBAL, H after it. GaitSym 2014 read GLOBAL where it stands, so G's
+        // constants were converted with h = 0: ERP = 0, CFM = 1 / damping. A spring with ERP
+        // before GLOBAL would give CFM = ERP / 0: GaitSym 2014 could not run that, so the
+        // manual's conversion stands, with a warning. global-first converts everything with h.
+        QFETCH(QString, corrections);
+        const bool first = corrections == "global-first";
+        const std::string text = R"(<?xml version="1.0"?>
+<GAITSYMODE>
+<IOCONTROL OldStyleInputs="false"/>
+<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1"
+ Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<GEOM ID="G" Type="Sphere" BodyID="Ball" Position="Ball 0 0 0" Quaternion="Ball 1 0 0 0" Radius="0.1"
+ SpringConstant="20000" DampingConstant="100"/>
+<GEOM ID="F" Type="Sphere" BodyID="Ball" Position="Ball 0 0 0" Quaternion="Ball 1 0 0 0" Radius="0.1"
+ SpringConstant="20000" ContactSoftERP="0.4"/>
+)" + globalElement("Corrections=\"" + corrections.toStdString() + "\"") +
+                                 R"(<GEOM ID="H" Type="Sphere" BodyID="Ball" Position="Ball 0 0 0"
+ Quaternion="Ball 1 0 0 0" Radius="0.1" SpringConstant="20000" DampingConstant="100"/>
+</GAITSYMODE>
+)";
+        const auto d = parse(text);
+        QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
+        const double h = 1e-4, k = 20000, c = 100;
+        const GeomDescription &g = d.geoms[0], &f = d.geoms[1], &after = d.geoms[2];
+        QCOMPARE(g.softERP, first ? h * k / (h * k + c) : 0.0);
+        QCOMPARE(g.softCFM, first ? 1 / (h * k + c) : 1 / c);
+        QCOMPARE(f.softCFM, 0.4 / (h * k));
+        QCOMPARE(after.softERP, h * k / (h * k + c));
+        QCOMPARE(after.softCFM, 1 / (h * k + c));
+        QCOMPARE(d.diagnostics.warningCount(), first ? 0 : 1);
+        QVERIFY(first || contains(d, "test.xml:9:2: warning: GEOM \"F\" attribute SpringConstant: "
+                                     "GaitSym 2014 converted"));
+        // One note, citing the first element converted with h = 0.
+        QCOMPARE(d.diagnostics.noteCount(), first ? 0 : 1);
+        QVERIFY2(first || contains(d, "test.xml:7:2: note: GEOM \"G\" attribute SpringConstant: "
+                                      "GaitSym 2014's computation is used: spring and damping "
+                                      "constants of elements placed before GLOBAL"),
+                 d.diagnostics.formatAll().c_str());
+    }
+
+    void notesAreOnePerCorrectionAndStrictLeavesThem()
+    {
+        // Two UGM muscles and a cylinder wrap: a note for ugm-heat citing the first muscle and
+        // counting both, a note for wrap-reaction; none for corrections in force.
+        auto muscles = [](const std::string &corrections) {
+            std::string text;
+            for (const char *id : {"U1", "U2"})
+                text += std::string("<MUSCLE ID=\"") + id + "\"" +
+                        R"( Type="UmbergerGerritsenMartin" Strap="TwoPoint" OriginBodyID="World"
+ Origin="World 0 0 2" InsertionBodyID="Ball" Insertion="Ball 0 0 0" PCA="0.001" FibreLength="0.1"
+ TendonLength="0.5" SerialStrainModel="Linear" SerialStrainAtFmax="0.06" ParallelStrainModel="Linear"
+ ParallelStrainAtFmax="0.6" ForcePerUnitArea="300000" VMaxFactor="12" MuscleDensity="1060"
+ FastTwitchProportion="0.5" Width="0.5" Aerobic="true" AllowReverseWork="false"/>
+)";
+            text += R"(<MUSCLE ID="W" Type="MinettiAlexander" Strap="CylinderWrap" OriginBodyID="World"
+ Origin="World -0.3 0 1" InsertionBodyID="Ball" Insertion="Ball 0.3 0 0" CylinderBodyID="World"
+ CylinderPosition="World 0 -0.2 1" CylinderRadius="0.1" CylinderAxis="World 1 0 0" PCA="0.001"
+ FibreLength="0.1" ForcePerUnitArea="300000" VMaxFactor="10" ActivationK="0.17"/>
+)";
+            return parse(model(R"(<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1"
+ Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+)" + text,
+                               globalElement("Corrections=\"" + corrections + "\"")));
+        };
+        ModelDescription d = muscles("none");
+        QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
+        QCOMPARE(d.diagnostics.noteCount(), 2);
+        QCOMPARE(d.diagnostics.warningCount(), 0);
+        QVERIFY2(contains(d, "note: MUSCLE \"U1\" attribute FastTwitchProportion: GaitSym 2014's "
+                             "computation is used: UmbergerGerritsenMartin heat rates use the "
+                             "fast-twitch proportion where Umberger et al. (2003) use the "
+                             "percentage (2 elements; this is the first). The correction "
+                             "ugm-heat"),
+                 d.diagnostics.formatAll().c_str());
+        QVERIFY(contains(d, "note: MUSCLE \"W\": GaitSym 2014's computation is used: a "
+                            "CylinderWrap's cylinder takes the rope's pull as one force on its "
+                            "axis. The correction wrap-reaction"));
+        d.diagnostics.promoteWarnings();
+        QCOMPARE(d.diagnostics.noteCount(), 2);
+        QVERIFY(!d.diagnostics.hasErrors());
+        QCOMPARE(muscles("ugm-heat").diagnostics.noteCount(), 1);
+        QCOMPARE(muscles("all").diagnostics.noteCount(), 0);
+        QCOMPARE(muscles("ALL").corrections, CorrectionSet::all());
+    }
 };
 
 GAITSYM_REGISTER_TEST(TestParser)
