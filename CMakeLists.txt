@@ -25,6 +25,16 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
+# Run-time modules (mesh reading, drawing) that a plain `gaitsym` run does not load: installed in
+# ${CMAKE_INSTALL_LIBDIR}/gaitsym, and found relative to the executable. In the build tree they
+# sit at the same place relative to app/cli/gaitsym, so one relative path serves both trees.
+include(GNUInstallDirs)
+set(GAITSYM_INSTALL_MODULE_DIR "${CMAKE_INSTALL_LIBDIR}/gaitsym")
+file(RELATIVE_PATH GAITSYM_MODULE_DIR "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_LIBDIR}/gaitsym")
+get_filename_component(GAITSYM_BUILD_MODULE_DIR "${CMAKE_BINARY_DIR}/app/cli/${GAITSYM_MODULE_DIR}"
+                       ABSOLUTE)
+
 add_subdirectory(simcore)
 add_subdirectory(renderer)
 add_subdirectory(app/cli)

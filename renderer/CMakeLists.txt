@@ -19,3 +19,5 @@ add_library(renderer STATIC
 target_include_directories(renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/simcore PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(renderer PUBLIC Qt6::Gui Eigen3::Eigen PRIVATE PkgConfig::OSMESA)
+# Linked into the command line's run-time module libgaitsym-render.so as well as the desktop.
+set_target_properties(renderer PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -52,6 +52,7 @@ add_library(simcore STATIC
     model/straps/Strap.cpp
     model/straps/TwoCylinderWrapStrap.cpp
     io/DumpFile.cpp
+    io/RuntimeModule.cpp
     io/ModelStateWriter.cpp
     mesh/MassProperties.cpp
     mesh/TriangleMesh.cpp
@@ -59,7 +60,23 @@ add_library(simcore STATIC
     sim/Simulation.cpp
 )
 target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(simcore PUBLIC Qt6::Core Eigen3::Eigen PkgConfig::ODE assimp::assimp)
+target_link_libraries(simcore PUBLIC Qt6::Core Eigen3::Eigen PkgConfig::ODE ${CMAKE_DL_LIBS})
+set_source_files_properties(io/RuntimeModule.cpp PROPERTIES
+    COMPILE_DEFINITIONS "GAITSYM_MODULE_DIR=\"${GAITSYM_MODULE_DIR}\"")
+
+# Mesh reading with assimp. simcore reads meshes through MeshReader.h: the command line loads the
+# reader from the run-time module libgaitsym-mesh.so when a model first needs one; the desktop
+# application, the tests, the fuzzers and the benchmarks link simcore_meshes, which installs the
+# same reader at start-up.
+add_library(simcore_meshes OBJECT mesh/AssimpMeshReader.cpp mesh/LinkedMeshReader.cpp)
+target_link_libraries(simcore_meshes PUBLIC simcore assimp::assimp)
+add_library(gaitsym-mesh MODULE mesh/AssimpMeshReader.cpp)
+target_compile_definitions(gaitsym-mesh PRIVATE GAITSYM_MESH_MODULE)
+target_include_directories(gaitsym-mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gaitsym-mesh PRIVATE Eigen3::Eigen assimp::assimp)
+set_target_properties(gaitsym-mesh PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GAITSYM_BUILD_MODULE_DIR}
+    CXX_VISIBILITY_PRESET hidden)
+install(TARGETS gaitsym-mesh LIBRARY DESTINATION ${GAITSYM_INSTALL_MODULE_DIR})
 
 # In the sanitizer build, the fuzz targets (tests/fuzz) need simcore's edge coverage for
 # libFuzzer's guidance. The instrumentation is inert in that build's other executables.

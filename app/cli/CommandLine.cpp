@@ -85,8 +85,10 @@ std::string debugLevelTable()
 
 std::string helpText()
 {
-    return R"(Usage: gaitsym [options]
-Runs a GaitSym model (a GAITSYMODE XML file) and prints its score.
+    return R"(Usage: gaitsym [options] [MODEL.xml]
+Runs a GaitSym model (a GAITSYMODE XML file) and prints its score. The model is given with -c
+or as a plain argument. The words batch, optimise and optimize as the first argument are kept
+for subcommands; give a model file of such a name as -c batch or ./batch.
 
 Options kept from GaitSym 2014:
   -c,  --config FILE                 the model file (default: the bundled example)
@@ -194,6 +196,11 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
     };
 
     std::string cameraOption; // the last camera or frame-size option given
+    // A first argument that is exactly a subcommand word is a subcommand.
+    if (!args.empty() && (args[0] == "batch" || args[0] == "optimise" || args[0] == "optimize"))
+        return fail("gaitsym " + args[0] +
+                    " is a subcommand that this version does not have yet (a model file named " +
+                    args[0] + " is given as -c " + args[0] + " or ./" + args[0] + ")");
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         auto is = [&](const char *shortName, const char *longName) {
@@ -428,6 +435,11 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             if (!take("n") || !number(v) || v < 1 || v > 4.6e18)
                 return fail(a + " needs a positive whole number");
             *limit = std::int64_t(v);
+        } else if (!a.empty() && a[0] != '-') {
+            // A plain argument is the model file, as with -c.
+            if (!o.configFile.empty())
+                return fail("two model files given: \"" + o.configFile + "\" and \"" + a + "\"");
+            o.configFile = a;
         } else {
             return fail("unrecognised option \"" + a + "\"; try 'gaitsym --help'");
         }

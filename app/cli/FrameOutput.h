@@ -1,14 +1,12 @@
 // FrameOutput: pictures of a command-line run: numbered PNG frames at fixed simulation-time
 // intervals (--frames), single snapshots (--snapshot), and a movie streamed to ffmpeg
-// (--movie), all drawn offscreen through OSMesa with the renderer the desktop uses.
+// (--movie), all drawn offscreen through OSMesa with the renderer the desktop uses, which is
+// loaded from its run-time module when a run first asks for pictures.
 #pragma once
 
-#include "Camera.h"
 #include "FrameClock.h"
 #include "FrameOptions.h"
-#include "MovieWriter.h"
-#include "OffscreenRenderer.h"
-#include "RenderStyle.h"
+#include "FrameRenderer.h"
 #include "scene/SceneBuilder.h"
 
 #include <Eigen/Core>
@@ -27,8 +25,7 @@ public:
     // Checks the folders and files and starts the renderer (and ffmpeg) before the run;
     // returns null with the reason when it cannot.
     static std::unique_ptr<FrameOutput> start(Simulation &simulation, const FrameOptions &options,
-                                              const std::string &graphicsRoot, bool progress,
-                                              std::string &error);
+                                              const std::string &graphicsRoot, std::string &error);
     ~FrameOutput();
 
     // Mesh warnings (located) found while loading the bodies' graphics.
@@ -42,25 +39,20 @@ public:
     int framesWritten() const { return m_framesWritten; }
     // Frames the whole run will write (for the progress line).
     long long framesExpected() const { return m_framesExpected; }
-    const render::Camera &camera() const { return m_camera; }
 
 private:
     FrameOutput(Simulation &simulation, const FrameOptions &options,
                 const SceneBuilderOptions &sceneOptions);
-    QImage draw(std::string &error);
+    bool draw(std::string &error);
 
     Simulation &m_simulation;
     FrameOptions m_options;
     SceneBuilder m_builder;
-    std::unique_ptr<render::OffscreenRenderer> m_renderer;
-    render::Camera m_camera;
-    render::RenderStyle m_style;
+    std::unique_ptr<FrameRenderer> m_renderer;
     render::FrameClock m_clock;
     long long m_framesExpected = 0;
     int m_framesWritten = 0;
     std::vector<bool> m_snapshotDone;
-    render::MovieWriter m_movie;
-    bool m_progress = false;
 };
 
 // The frame file name for frame n: frame000000.png (six digits, more when needed).

@@ -10,6 +10,9 @@
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSaveFile>
 #include <QtGlobal>
 
@@ -75,34 +78,13 @@ bool writeScore(const std::string &path, double score, std::string &message)
     return true;
 }
 
-std::string jsonString(const std::string &s)
+QJsonValue jsonNumber(double v)
 {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += char(c);
-        } else if (c < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            out += buffer;
-        } else {
-            out += char(c);
-        }
-    }
-    return out + "\"";
-}
-
-std::string jsonNumber(double v)
-{
-    if (!std::isfinite(v))
-        return "null";
-    char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.17g", v);
-    return buffer;
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
 }
 
 // The run summary as JSON, so that a number in a paper can be traced to the run that made it.
+// Qt writes an object's keys in sorted order and numbers in their shortest exact form.
 bool writeSummary(const std::string &path, const Simulation &sim, const std::string &modelPath,
                   const std::vector<std::string> &arguments, double score,
                   const std::string &reason, std::string &message)
@@ -111,48 +93,95 @@ bool writeSummary(const std::string &path, const Simulation &sim, const std::str
     QByteArray digest;
     if (model.open(QIODevice::ReadOnly))
         digest = QCryptographicHash::hash(model.readAll(), QCryptographicHash::Sha256).toHex();
-    std::string commandLine = "gaitsym";
+    QString commandLine = "gaitsym";
     for (const auto &a : arguments)
-        commandLine += " " + a;
-    std::string j = "{\n";
-    j += "  \"program_version\": " + jsonString(GAITSYM_VERSION) + ",\n";
-    j += "  \"ode_version\": " + jsonString(GAITSYM_ODE_VERSION) + ",\n";
-    j += "  \"model_path\": " +
-         jsonString(QFileInfo(QString::fromStdString(modelPath)).absoluteFilePath().toStdString()) +
-         ",\n";
-    j += "  \"model_sha256\": " + jsonString(digest.toStdString()) + ",\n";
-    j += "  \"command_line\": " + jsonString(commandLine) + ",\n";
-    j += "  \"genome\": null,\n";
-    j += "  \"corrections\": [";
-    const std::vector<std::string> corrections = sim.description().corrections.names();
-    for (size_t k = 0; k < corrections.size(); ++k)
-        j += (k ? ", " : "") + jsonString(corrections[k]);
-    j += "],\n";
-    j += "  \"score\": " + jsonNumber(score) + ",\n";
-    j += "  \"end_reason\": " + jsonString(reason) + ",\n";
-    j += std::string("  \"numerical_failure\": ") +
-         (sim.endKind() == EndKind::NumericalFailure ? "true" : "false") + ",\n";
-    j += "  \"sim_time\": " + jsonNumber(sim.time()) + ",\n";
-    j += "  \"steps\": " + std::to_string(sim.stepCount()) + ",\n";
-    j += "  \"mechanical_energy\": " + jsonNumber(sim.mechanicalEnergy()) + ",\n";
-    j += "  \"metabolic_energy\": " + jsonNumber(sim.metabolicEnergy()) + ",\n";
-    j += "  \"targets\": [";
-    bool first = true;
-    for (const auto &t : sim.dataTargets()) {
-        j += first ? "\n" : ",\n";
-        first = false;
-        j += "    {\"id\": " + jsonString(t->id()) + ", \"type\": " + jsonString(t->typeName()) +
-             ", \"score\": " + jsonNumber(t->totalScore()) + "}";
-    }
-    j += first ? "]\n}\n" : "\n  ]\n}\n";
+        commandLine += " " + QString::fromStdString(a);
+    QJsonArray corrections;
+    for (const auto &name : sim.description().corrections.names())
+        corrections.append(QString::fromStdString(name));
+    QJsonArray targets;
+    for (const auto &t : sim.dataTargets())
+        targets.append(QJsonObject{{"id", QString::fromStdString(t->id())},
+                                   {"type", t->typeName()},
+                                   {"score", jsonNumber(t->totalScore())}});
+    const QJsonObject summary{
+        {"program_version", GAITSYM_VERSION},
+        {"ode_version", GAITSYM_ODE_VERSION},
+        {"model_path", QFileInfo(QString::fromStdString(modelPath)).absoluteFilePath()},
+        {"model_sha256", QString::fromLatin1(digest)},
+        {"command_line", commandLine},
+        {"genome", QJsonValue::Null},
+        {"corrections", corrections},
+        {"score", jsonNumber(score)},
+        {"end_reason", QString::fromStdString(reason)},
+        {"numerical_failure", sim.endKind() == EndKind::NumericalFailure},
+        {"sim_time", jsonNumber(sim.time())},
+        {"steps", double(sim.stepCount())},
+        {"mechanical_energy", jsonNumber(sim.mechanicalEnergy())},
+        {"metabolic_energy", jsonNumber(sim.metabolicEnergy())},
+        {"targets", targets}};
+    const QByteArray bytes = QJsonDocument(summary).toJson(QJsonDocument::Indented);
     QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(j.data(), qint64(j.size())) != qint64(j.size()) || !file.commit()) {
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
         message = file.errorString().toStdString();
         return false;
     }
     return true;
 }
+
+// The progress line of a run on a terminal: simulated time against the limit, steps per second
+// and the time left, rewritten in place at most five times a second once the run has lasted a
+// second, and erased before anything else is printed.
+class ProgressLine {
+public:
+    explicit ProgressLine(bool enabled) : m_enabled(enabled) {}
+
+    void update(const Simulation &sim, const FrameOutput *frames)
+    {
+        if (!m_enabled)
+            return;
+        const auto now = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(now - m_start).count();
+        if (elapsed < 1 || std::chrono::duration<double>(now - m_last).count() < 0.2)
+            return;
+        m_last = now;
+        const double t = sim.time(), limit = sim.timeLimit();
+        char line[256];
+        int n = std::snprintf(line, sizeof line, "\r\033[Kgaitsym: t = %.3f", t);
+        if (limit > 0)
+            n += std::snprintf(line + n, sizeof line - size_t(n), " of %.3f", limit);
+        n += std::snprintf(line + n, sizeof line - size_t(n), " s, %.0f steps/s",
+                           double(sim.stepCount() - m_firstStep) / elapsed);
+        const double done = t - m_startTime;
+        if (limit > 0 && done > 0)
+            n += std::snprintf(line + n, sizeof line - size_t(n), ", %.0f s left",
+                               std::max(0.0, (limit - t) / done * elapsed));
+        if (frames && frames->framesExpected() > 0)
+            std::snprintf(line + n, sizeof line - size_t(n), ", frame %d of %lld",
+                          frames->framesWritten(), frames->framesExpected());
+        std::fputs(line, stderr);
+        m_shown = true;
+    }
+    void start(const Simulation &sim)
+    {
+        m_start = m_last = std::chrono::steady_clock::now();
+        m_firstStep = sim.stepCount();
+        m_startTime = sim.time();
+    }
+    void erase()
+    {
+        if (m_shown)
+            std::fputs("\r\033[K", stderr);
+        m_shown = false;
+    }
+
+private:
+    bool m_enabled;
+    bool m_shown = false;
+    std::chrono::steady_clock::time_point m_start, m_last;
+    long long m_firstStep = 0;
+    double m_startTime = 0;
+};
 
 void printXmlTrace(const ModelDescription &model)
 {
@@ -323,8 +352,7 @@ int main(int argc, char **argv)
     std::unique_ptr<FrameOutput> frames;
     std::string frameError;
     if (o.frames.wanted()) {
-        frames =
-            FrameOutput::start(*sim, o.frames, o.graphicsRoot, isatty(2) && !o.quiet, frameError);
+        frames = FrameOutput::start(*sim, o.frames, o.graphicsRoot, frameError);
         if (!frames) {
             std::cerr << "gaitsym: error: " << frameError << "\n";
             return 1;
@@ -344,6 +372,8 @@ int main(int argc, char **argv)
     bool wallClockLimit = false;
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    ProgressLine progress(isatty(2) && !o.quiet);
+    progress.start(*sim);
     while (!sim->shouldQuit() && !gInterrupt) {
         sim->step();
         if (has(int(DebugLevel::CentreOfMass) + 100))
@@ -358,7 +388,10 @@ int main(int argc, char **argv)
             wallClockLimit = true;
             break;
         }
+        if ((sim->stepCount() & 255) == 0)
+            progress.update(*sim, frames.get());
     }
+    progress.erase();
     const double simulationSeconds = double(std::clock() - cpuStart) / CLOCKS_PER_SEC;
     bool framesOk = frameError.empty();
     if (frames && framesOk)

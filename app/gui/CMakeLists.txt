@@ -11,12 +11,13 @@ add_library(gaitsym_gui_lib STATIC
 )
 set_target_properties(gaitsym_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(gaitsym_gui_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gaitsym_gui_lib PUBLIC simcore renderer Qt6::Widgets Qt6::OpenGLWidgets
+target_link_libraries(gaitsym_gui_lib PUBLIC simcore assimp::assimp renderer Qt6::Widgets Qt6::OpenGLWidgets
     Qt6::Charts)
 target_compile_definitions(gaitsym_gui_lib PRIVATE GAITSYM_ODE_VERSION="${ODE_VERSION}")
 
 add_executable(gaitsym-gui main.cpp)
-target_link_libraries(gaitsym-gui PRIVATE gaitsym_gui_lib)
+# simcore_meshes is linked into each executable (object files), so its reader is installed.
+target_link_libraries(gaitsym-gui PRIVATE gaitsym_gui_lib simcore_meshes)
 target_compile_definitions(gaitsym-gui PRIVATE
     GAITSYM_VERSION="${PROJECT_VERSION}"
     GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")

@@ -1,17 +1,42 @@
-// TriangleMesh: reading meshes with assimp into one indexed triangle list (vertices joined by
-// exact position across all of the file's meshes), and finding mesh files on disk.
+// TriangleMesh: reading meshes (checked for size here, read by the mesh reader: assimp, linked
+// in or loaded from its run-time module when first needed), and finding mesh files on disk.
 #include "TriangleMesh.h"
 
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#include "MeshReader.h"
+#include "io/RuntimeModule.h"
 
 #include <filesystem>
-#include <map>
 #include <system_error>
-#include <tuple>
 
 namespace gaitsym {
+
+namespace {
+
+MeshReaderFunction &installedReader()
+{
+    static MeshReaderFunction reader = nullptr;
+    return reader;
+}
+
+} // namespace
+
+void setMeshReader(MeshReaderFunction reader)
+{
+    installedReader() = reader;
+}
+
+MeshReaderFunction meshReader(std::string &error)
+{
+    MeshReaderFunction &reader = installedReader();
+    if (!reader) {
+        std::string why;
+        reader = reinterpret_cast<MeshReaderFunction>(
+            loadModuleSymbol(kMeshModule, "gaitsym_read_mesh", why));
+        if (!reader)
+            error = "reading meshes is not available: " + why;
+    }
+    return reader;
+}
 
 void TriangleMesh::scale(const Eigen::Vector3d &factors)
 {
@@ -51,56 +76,10 @@ std::optional<TriangleMesh> loadTriangleMesh(const std::string &path, const Mesh
         return std::nullopt;
     }
 
-    // Triangulate polygons and apply the node transforms, so every mesh is in file coordinates.
-    Assimp::Importer importer;
-    const aiScene *scene = nullptr;
-    try {
-        scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                            aiProcess_PreTransformVertices);
-    } catch (const std::exception &e) {
-        error = "cannot read \"" + path + "\": " + e.what();
-        return std::nullopt;
-    }
-    if (!scene) {
-        error = "cannot read \"" + path + "\": " + importer.GetErrorString();
-        return std::nullopt;
-    }
-
-    // Join vertices with exactly the same coordinates across all meshes of the file, so that
-    // neighbouring triangles share vertex indices and edges can be matched.
+    const MeshReaderFunction read = meshReader(error);
     TriangleMesh mesh;
-    std::map<std::tuple<double, double, double>, int> index;
-    std::int64_t vertexCount = 0, faceCount = 0;
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        vertexCount += scene->mMeshes[m]->mNumVertices;
-        faceCount += scene->mMeshes[m]->mNumFaces;
-    }
-    if (vertexCount > limits.maxVertices || faceCount > limits.maxTriangles) {
-        error = "\"" + path + "\" has " + std::to_string(vertexCount) + " vertices and " +
-                std::to_string(faceCount) + " faces, more than the mesh limits of " +
-                std::to_string(limits.maxVertices) + " vertices and " +
-                std::to_string(limits.maxTriangles) + " triangles";
+    if (!read || !read(path, limits, mesh, error))
         return std::nullopt;
-    }
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-        const aiMesh *am = scene->mMeshes[m];
-        std::vector<int> joined(am->mNumVertices);
-        for (unsigned i = 0; i < am->mNumVertices; ++i) {
-            const aiVector3D &v = am->mVertices[i];
-            const auto key = std::make_tuple(double(v.x), double(v.y), double(v.z));
-            auto [it, inserted] = index.emplace(key, int(mesh.vertices.size()));
-            if (inserted)
-                mesh.vertices.emplace_back(v.x, v.y, v.z);
-            joined[i] = it->second;
-        }
-        for (unsigned f = 0; f < am->mNumFaces; ++f) {
-            const aiFace &face = am->mFaces[f];
-            if (face.mNumIndices != 3)
-                continue; // points and lines have no volume
-            mesh.triangles.push_back(
-                {joined[face.mIndices[0]], joined[face.mIndices[1]], joined[face.mIndices[2]]});
-        }
-    }
     return mesh;
 }
 

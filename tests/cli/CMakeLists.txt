@@ -8,11 +8,15 @@ foreach(example hopper walker)
     string(TOUPPER "${example}" upper)
     set(GAITSYM_${upper}_SCORE "${score}")
 endforeach()
-add_executable(tst_cli tst_cli.cpp)
+add_executable(tst_cli main.cpp tst_cli.cpp tst_process.cpp)
 set_target_properties(tst_cli PROPERTIES AUTOMOC ON)
+target_include_directories(tst_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/simcore)
 target_link_libraries(tst_cli PRIVATE Qt6::Core Qt6::Gui Qt6::Test)
 target_compile_definitions(tst_cli PRIVATE
     GAITSYM_BINARY="$<TARGET_FILE:gaitsym>"
+    GAITSYM_BUILD_DIR="${CMAKE_BINARY_DIR}"
+    GAITSYM_CMAKE_COMMAND="${CMAKE_COMMAND}"
+    GAITSYM_PENDULUM="${PROJECT_SOURCE_DIR}/tests/bench/models/pendulum.xml"
     GAITSYM_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed"
     GAITSYM_HOPPER_SCORE="${GAITSYM_HOPPER_SCORE}"
     GAITSYM_WALKER_SCORE="${GAITSYM_WALKER_SCORE}"

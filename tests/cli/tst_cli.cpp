@@ -19,114 +19,10 @@
 #include <sys/types.h>
 #include <cstring>
 
-namespace {
+#include "CliTestSupport.h"
+#include "TestRegistry.h"
 
-struct Run {
-    int exitCode = -1;
-    bool crashed = false;
-    QString out, err;
-};
-
-Run gaitsym(const QStringList &arguments, const QString &workingDirectory = QString(),
-            int timeoutMs = 120000)
-{
-    QProcess p;
-    if (!workingDirectory.isEmpty())
-        p.setWorkingDirectory(workingDirectory);
-    p.start(GAITSYM_BINARY, arguments);
-    Run r;
-    if (!p.waitForFinished(timeoutMs)) {
-        p.kill();
-        p.waitForFinished();
-        r.crashed = true;
-        return r;
-    }
-    r.crashed = p.exitStatus() != QProcess::NormalExit;
-    r.exitCode = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
-// The number of steps GaitSym 2014 takes to pass a time limit, adding the step to the time.
-int stepsToPass(double limit, double h)
-{
-    double t = 0;
-    int n = 0;
-    while (!(t > limit)) {
-        t += h;
-        ++n;
-    }
-    return n;
-}
-
-// The end-of-run line (the last line starting "Simulation Time:"; a sanitizer runtime may print
-// after it).
-QString lastSummaryLine(const QString &err)
-{
-    const QStringList lines = err.split('\n', Qt::SkipEmptyParts);
-    for (qsizetype i = lines.size() - 1; i >= 0; --i)
-        if (lines[i].startsWith("Simulation Time:"))
-            return lines[i];
-    return QString();
-}
-
-double summaryValue(const QString &line, const QString &key)
-{
-    const QStringList f = line.split(' ', Qt::SkipEmptyParts);
-    const qsizetype i = f.indexOf(key);
-    return i >= 0 && i + 1 < f.size() ? f[i + 1].toDouble() : NAN;
-}
-
-// The time and the element of a numerical failure's end reason ("End: numerical failure at t =
-// T in ELEMENT (...)"); the element is empty when the line has no such reason.
-struct NumericalFailure {
-    double time = NAN;
-    QString element;
-};
-
-NumericalFailure numericalFailure(const QString &summaryLine)
-{
-    NumericalFailure f;
-    const QString marker = "End: numerical failure at t = ";
-    const qsizetype at = summaryLine.indexOf(marker);
-    if (at < 0)
-        return f;
-    const QString rest = summaryLine.mid(at + marker.size());
-    f.time = rest.section(' ', 0, 0).toDouble();
-    const qsizetype in = rest.indexOf(" in ");
-    const qsizetype open = rest.indexOf(" (", in);
-    if (in >= 0 && open > in)
-        f.element = rest.mid(in + 4, open - in - 4);
-    return f;
-}
-
-const char *kModel = R"(<?xml version="1.0"?>
-<GAITSYMODE>
-<IOCONTROL OldStyleInputs="false"/>
-<GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-3" ERP="0.2" CFM="1e-10"
- ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false" BMR="2"
- TimeLimit="0.5" DistanceTravelledBodyID="Bob" FitnessType="DistanceTravelled" %GLOBAL%/>
-<BODY ID="Bob" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
- LinearVelocity="1 0 0" AngularVelocity="0 0 0"/>
-<JOINT ID="Bob" Type="Slider" Body1ID="Bob" Body2ID="World" SliderAxis="World 1 0 0"/>
-%EXTRA%
-</GAITSYMODE>
-)";
-
-QString writeModel(const QTemporaryDir &dir, const QString &global = QString(),
-                   const QString &extra = QString(), const QString &name = "model.xml")
-{
-    QString text = QString::fromUtf8(kModel);
-    text.replace("%GLOBAL%", global).replace("%EXTRA%", extra);
-    QFile f(dir.filePath(name));
-    if (!f.open(QIODevice::WriteOnly))
-        qFatal("cannot write the test model");
-    f.write(text.toUtf8());
-    return f.fileName();
-}
-
-} // namespace
+using namespace clitest;
 
 class TestCli : public QObject {
     Q_OBJECT
@@ -162,7 +58,7 @@ private slots:
             QStringList args{"-c", path};
             if (!mode.isEmpty())
                 args.prepend(mode);
-            const Run r = gaitsym(args);
+            const Run r = runGaitsym(args);
             QVERIFY2(!r.crashed, "gaitsym crashed or hung");
             QCOMPARE(r.exitCode, 1);
             const QString where = line > 0 ? QString("%1:%2:").arg(path).arg(line) : path + ":";
@@ -187,7 +83,7 @@ private slots:
                 f.write(QString::fromUtf8(body).arg(i).toUtf8());
             f.write("<BODY ID=\"Cut\" Mass=\"1\" MOI=\"0.1 0.1");
             f.close();
-            const Run r = gaitsym({"--check", "-c", f.fileName()});
+            const Run r = runGaitsym({"--check", "-c", f.fileName()});
             QVERIFY(!r.crashed);
             QCOMPARE(r.exitCode, 1);
             QVERIFY2(r.err.contains(QString("%1:%2:").arg(f.fileName()).arg(lines + 1)),
@@ -202,7 +98,7 @@ private slots:
             while (f.size() <= (256LL << 20))
                 f.write(chunk);
             f.close();
-            const Run r = gaitsym({"--check", "-c", f.fileName()});
+            const Run r = runGaitsym({"--check", "-c", f.fileName()});
             QCOMPARE(r.exitCode, 1);
             QVERIFY2(r.err.contains("over the limit of 268435456 bytes"), qPrintable(r.err));
             QVERIFY(r.err.contains("--max-file-size"));
@@ -220,15 +116,15 @@ private slots:
             QString(
                 R"xml(<BODY ID="%1" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 2" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>)xml")
                 .arg(id));
-        const Run refused = gaitsym({"--check", "-c", model});
+        const Run refused = runGaitsym({"--check", "-c", model});
         QCOMPARE(refused.exitCode, 1);
         QVERIFY2(refused.err.contains(model + ":10:7: error: BODY \"" + id.left(32) +
                                       "...\" attribute ID: the ID is 300 bytes long, over the "
                                       "limit of 256 bytes (raise it with --max-id-length)"),
                  qPrintable(refused.err));
-        QCOMPARE(gaitsym({"--check", "--max-id-length", "300", "-c", model}).exitCode, 0);
+        QCOMPARE(runGaitsym({"--check", "--max-id-length", "300", "-c", model}).exitCode, 0);
         // Names: GLOBAL's attribute IntegrationStepSize is 19 bytes long.
-        const Run names = gaitsym({"--check", "--max-name-length", "18", "-c", model});
+        const Run names = runGaitsym({"--check", "--max-name-length", "18", "-c", model});
         QCOMPARE(names.exitCode, 1);
         QVERIFY2(names.err.contains(model + ":4:") &&
                      names.err.contains("the attribute name is 19 bytes long, over the limit of 18 "
@@ -236,7 +132,7 @@ private slots:
                  qPrintable(names.err));
         // Values: IOCONTROL's OldStyleInputs="false" is the first value longer than 4 bytes.
         const Run values =
-            gaitsym({"--check", "--max-value-length", "4", "--max-id-length", "300", "-c", model});
+            runGaitsym({"--check", "--max-value-length", "4", "--max-id-length", "300", "-c", model});
         QCOMPARE(values.exitCode, 1);
         QVERIFY2(values.err.contains(model +
                                      ":3:12: error: IOCONTROL attribute OldStyleInputs: the "
@@ -246,7 +142,7 @@ private slots:
         for (const char *option :
              {"--max-name-length", "--max-id-length", "--max-value-length", "--max-mesh-size",
               "--max-mesh-vertices", "--max-mesh-triangles"}) {
-            const Run bad = gaitsym({option, "0"});
+            const Run bad = runGaitsym({option, "0"});
             QCOMPARE(bad.exitCode, 1);
             QVERIFY(bad.err.contains(QString(option) + " needs a positive whole number"));
         }
@@ -263,14 +159,14 @@ private slots:
             f.write(QByteArray((64 << 20) + 1, 'x'));
             f.write(bytes.mid(at + 6));
             f.close();
-            const Run r = gaitsym({"--check", "-c", f.fileName()});
+            const Run r = runGaitsym({"--check", "-c", f.fileName()});
             QCOMPARE(r.exitCode, 1);
             QVERIFY2(r.err.contains(f.fileName() + ":7:") &&
                          r.err.contains("BODY \"Bob\" attribute Note: the value is 67108865 bytes "
                                         "long, over the limit of 67108864 bytes"),
                      qPrintable(r.err.left(1000)));
             const Run raised =
-                gaitsym({"--check", "--max-value-length", "67108865", "-c", f.fileName()});
+                runGaitsym({"--check", "--max-value-length", "67108865", "-c", f.fileName()});
             QCOMPARE(raised.exitCode, 0); // Note is only an unknown attribute
             QFile::remove(f.fileName());
         }
@@ -295,22 +191,22 @@ private slots:
         const QString model = writeModel(
             dir, QString(),
             R"xml(<BODY ID="Cube" GraphicFile="cube.obj" Density="1000" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>)xml");
-        QCOMPARE(gaitsym({"--check", "-c", model}).exitCode, 0);
-        const Run triangles = gaitsym({"--check", "--max-mesh-triangles", "11", "-c", model});
+        QCOMPARE(runGaitsym({"--check", "-c", model}).exitCode, 0);
+        const Run triangles = runGaitsym({"--check", "--max-mesh-triangles", "11", "-c", model});
         QCOMPARE(triangles.exitCode, 1);
         QVERIFY2(triangles.err.contains(model + ":10:") &&
                      triangles.err.contains("BODY \"Cube\" attribute GraphicFile") &&
                      triangles.err.contains("more than the mesh limits of 10000000 vertices and "
                                             "11 triangles"),
                  qPrintable(triangles.err));
-        const Run vertices = gaitsym({"--check", "--max-mesh-vertices", "7", "-c", model});
+        const Run vertices = runGaitsym({"--check", "--max-mesh-vertices", "7", "-c", model});
         QCOMPARE(vertices.exitCode, 1);
         QVERIFY2(vertices.err.contains("more than the mesh limits of 7 vertices"),
                  qPrintable(vertices.err));
-        const Run size = gaitsym({"--check", "--max-mesh-size", "10", "-c", model});
+        const Run size = runGaitsym({"--check", "--max-mesh-size", "10", "-c", model});
         QCOMPARE(size.exitCode, 1);
         QVERIFY2(size.err.contains("more than the mesh file limit of 10"), qPrintable(size.err));
-        QCOMPARE(gaitsym({"--check", "--max-mesh-triangles", "12", "--max-mesh-vertices", "8", "-c",
+        QCOMPARE(runGaitsym({"--check", "--max-mesh-triangles", "12", "--max-mesh-vertices", "8", "-c",
                           model})
                      .exitCode,
                  0);
@@ -318,26 +214,26 @@ private slots:
 
     void helpAndVersionExitZero()
     {
-        const Run help = gaitsym({"--help"});
+        const Run help = runGaitsym({"--help"});
         QCOMPARE(help.exitCode, 0);
         QVERIFY(help.out.contains("--outputName"));
         QVERIFY(help.out.contains("XMLDebug"));
-        const Run version = gaitsym({"--version"});
+        const Run version = runGaitsym({"--version"});
         QCOMPARE(version.exitCode, 0);
         QVERIFY(version.out.contains("ODE"));
     }
 
     void badOptionsAreRefusedWithAReason()
     {
-        QCOMPARE(gaitsym({"--no-such-option"}).exitCode, 1);
-        const Run genome = gaitsym({"-m", "template.xml"});
+        QCOMPARE(runGaitsym({"--no-such-option"}).exitCode, 1);
+        const Run genome = runGaitsym({"-m", "template.xml"});
         QCOMPARE(genome.exitCode, 1);
         QVERIFY(genome.err.contains("genome templates"));
-        const Run missing = gaitsym({"-c"});
+        const Run missing = runGaitsym({"-c"});
         QCOMPARE(missing.exitCode, 1);
         QVERIFY(missing.err.contains("-c needs a model file name"));
-        QCOMPARE(gaitsym({"-c", "/nonexistent/model.xml"}).exitCode, 1);
-        const Run dir = gaitsym({"-c", QDir::tempPath()});
+        QCOMPARE(runGaitsym({"-c", "/nonexistent/model.xml"}).exitCode, 1);
+        const Run dir = runGaitsym({"-c", QDir::tempPath()});
         QCOMPARE(dir.exitCode, 1);
         QVERIFY(dir.err.contains("directory"));
     }
@@ -346,7 +242,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString model = writeModel(dir);
-        const Run r = gaitsym({"-c", model, "-s", "score.bin"}, dir.path());
+        const Run r = runGaitsym({"-c", model, "-s", "score.bin"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         const QString summary = lastSummaryLine(r.err);
         QVERIFY2(summary.startsWith("Simulation Time:"), qPrintable(r.err));
@@ -374,7 +270,7 @@ private slots:
     void simulationTimeLimitOverridesGlobal()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "-ST", "0.1"}, dir.path());
+        const Run r = runGaitsym({"-c", writeModel(dir), "-ST", "0.1"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QCOMPARE(summaryValue(lastSummaryLine(r.err), "Steps:"), double(stepsToPass(0.1, 1e-3)));
     }
@@ -382,7 +278,7 @@ private slots:
     void sharedIdsDumpInLookupOrder()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "-on", "Bob"}, dir.path());
+        const Run r = runGaitsym({"-c", writeModel(dir), "-on", "Bob"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.err.contains("also used by a BODY"), qPrintable(r.err));
         QFile body(dir.filePath("Bob.dump")), joint(dir.filePath("Bob.JOINT.dump"));
@@ -398,7 +294,7 @@ private slots:
     void outputDirectoryCollectsTheFiles()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "-on", "Bob", "-s", "score.bin",
+        const Run r = runGaitsym({"-c", writeModel(dir), "-on", "Bob", "-s", "score.bin",
                                "--output-dir", "out", "-t", "0.25", "-M", "state.xml"},
                               dir.path());
         QCOMPARE(r.exitCode, 0);
@@ -411,12 +307,12 @@ private slots:
         QTemporaryDir dir;
         const QString model = writeModel(
             dir, "OutputModelStateFilename=\"fromfile.xml\" OutputModelStateAtTime=\"0.1\"");
-        const Run r = gaitsym({"-c", model, "-M", "fromcli.xml", "-t", "0.3"}, dir.path());
+        const Run r = runGaitsym({"-c", model, "-M", "fromcli.xml", "-t", "0.3"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY(QFile::exists(dir.filePath("fromfile.xml")));
         QVERIFY(!QFile::exists(dir.filePath("fromcli.xml")));
         // The state reloads, and from it a further run does not write again at once.
-        const Run again = gaitsym({"--check", "-c", dir.filePath("fromfile.xml")});
+        const Run again = runGaitsym({"--check", "-c", dir.filePath("fromfile.xml")});
         QCOMPARE(again.exitCode, 0);
     }
 
@@ -424,11 +320,11 @@ private slots:
     {
         QTemporaryDir dir;
         const QString model = writeModel(dir, QString(), "<WIDGET/>");
-        const Run check = gaitsym({"--check", "-c", model}, dir.path());
+        const Run check = runGaitsym({"--check", "-c", model}, dir.path());
         QCOMPARE(check.exitCode, 0);
         QVERIFY(check.out.contains("OK"));
         QVERIFY(!check.err.contains("Simulation Time:"));
-        const Run strict = gaitsym({"--check", "--strict", "-c", model}, dir.path());
+        const Run strict = runGaitsym({"--check", "--strict", "-c", model}, dir.path());
         QCOMPARE(strict.exitCode, 1);
         QVERIFY(strict.err.contains(":10:1: error: WIDGET: unknown element"));
     }
@@ -436,12 +332,12 @@ private slots:
     void ignoredOptionsWarn()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "-w", "640", "480", "-O"}, dir.path());
+        const Run r = runGaitsym({"-c", writeModel(dir), "-w", "640", "480", "-O"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.err.contains("-w is the window size of GaitSym 2014's GLUT viewer"));
         QVERIFY(r.err.contains("-O had no effect"));
         // Camera options place the pictures' camera; with no pictures asked for they say so.
-        const Run camera = gaitsym({"-c", writeModel(dir), "-f", "5", "-W", "640", "480"},
+        const Run camera = runGaitsym({"-c", writeModel(dir), "-f", "5", "-W", "640", "480"},
                                    dir.path());
         QCOMPARE(camera.exitCode, 0);
         QVERIFY(camera.err.contains("-W places the camera of --frames, --snapshot and --movie"));
@@ -463,7 +359,7 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(text.toUtf8());
         f.close();
-        const Run r = gaitsym({"-c", model, "-s", "s.bin"}, dir.path());
+        const Run r = runGaitsym({"-c", model, "-s", "s.bin"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.err.contains("Failed due to position error 1 in: Bob"), qPrintable(r.err));
         // X passes 0.2005 during the step to t = 0.201 s.
@@ -476,7 +372,7 @@ private slots:
     void framesOfTheExampleModel()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"--frames", "out", "--fps", "5", "--size", "320x240"}, dir.path());
+        const Run r = runGaitsym({"--frames", "out", "--fps", "5", "--size", "320x240"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.err.contains("wrote 16 frames to out"), qPrintable(r.err));
         const QStringList files = QDir(dir.filePath("out")).entryList({"*.png"}, QDir::Files);
@@ -506,7 +402,7 @@ private slots:
     void snapshotAndCameraOptions()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "--snapshot", "0.25", "mid.png",
+        const Run r = runGaitsym({"-c", writeModel(dir), "--snapshot", "0.25", "mid.png",
                                "--snapshot", "9", "late.png", "-W", "200", "100", "-f", "20",
                                "-D", "4", "--azimuth", "30", "--elevation", "10", "--track",
                                "full"},
@@ -526,14 +422,14 @@ private slots:
         QFile blocker(dir.filePath("file"));
         QVERIFY(blocker.open(QIODevice::WriteOnly));
         blocker.close();
-        const Run folder = gaitsym({"-c", writeModel(dir), "--frames", "file/frames"}, dir.path());
+        const Run folder = runGaitsym({"-c", writeModel(dir), "--frames", "file/frames"}, dir.path());
         QCOMPARE(folder.exitCode, 1);
         QVERIFY2(folder.err.contains("error: cannot create the folder file/frames"),
                  qPrintable(folder.err));
         QVERIFY(!folder.err.contains("Simulation Time:"));
         for (const QStringList &bad : {QStringList{"--size", "12"}, QStringList{"--fps", "0"},
                                        QStringList{"-W", "640"}, QStringList{"--track", "y"}}) {
-            const Run r = gaitsym(QStringList{"-c", writeModel(dir)} + bad, dir.path());
+            const Run r = runGaitsym(QStringList{"-c", writeModel(dir)} + bad, dir.path());
             QCOMPARE(r.exitCode, 1);
             QVERIFY(r.err.contains("error: " + bad[0]));
         }
@@ -545,7 +441,7 @@ private slots:
         f.resize(0);
         f.write(text);
         f.close();
-        const Run r = gaitsym({"-c", model, "--snapshot", "0", "start.png"}, dir.path());
+        const Run r = runGaitsym({"-c", model, "--snapshot", "0", "start.png"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.err.contains("meshless.xml:7:1: warning: BODY \"Bob\" attribute GraphicFile: "
                                 "cannot find the mesh file \"gone.obj\""),
@@ -557,7 +453,7 @@ private slots:
     void movieNeedsFfmpeg()
     {
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", writeModel(dir), "--movie", "run.mp4", "--size", "160x120",
+        const Run r = runGaitsym({"-c", writeModel(dir), "--movie", "run.mp4", "--size", "160x120",
                                "--fps", "10"},
                               dir.path());
         if (QStandardPaths::findExecutable("ffmpeg").isEmpty()) {
@@ -574,10 +470,10 @@ private slots:
 
     void bundledExampleRunsByDefault()
     {
-        const Run r = gaitsym({"-q"});
+        const Run r = runGaitsym({"-q"});
         QCOMPARE(r.exitCode, 0);
         QTemporaryDir dir;
-        const Run loud = gaitsym({"-s", "score.bin"}, dir.path());
+        const Run loud = runGaitsym({"-s", "score.bin"}, dir.path());
         QCOMPARE(loud.exitCode, 0);
         QVERIFY(loud.err.contains("bundled example"));
         const QString summary = lastSummaryLine(loud.err);
@@ -591,7 +487,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString model = writeModel(dir);
-        const Run record = gaitsym({"-c", model, "-K", "k.tsv", "-S", "2", "-on", "Bob"}, dir.path());
+        const Run record = runGaitsym({"-c", model, "-K", "k.tsv", "-S", "2", "-on", "Bob"}, dir.path());
         QCOMPARE(record.exitCode, 0);
         QFile k(dir.filePath("k.tsv"));
         QVERIFY(k.open(QIODevice::ReadOnly));
@@ -603,7 +499,7 @@ private slots:
         QCOMPARE(rows.size(), (stepsToPass(0.5, 1e-3) + 1) / 2 + 2);
         QFile::rename(dir.filePath("Bob.dump"), dir.filePath("original.dump"));
         // Replaying it ends at the end of the file, normally.
-        const Run replay = gaitsym({"-c", model, "-J", "k.tsv", "-on", "Bob"}, dir.path());
+        const Run replay = runGaitsym({"-c", model, "-J", "k.tsv", "-on", "Bob"}, dir.path());
         QCOMPARE(replay.exitCode, 0);
         QVERIFY2(lastSummaryLine(replay.err).contains("End: end of the kinematics file"),
                  qPrintable(replay.err));
@@ -612,7 +508,7 @@ private slots:
         QVERIFY(bad.open(QIODevice::WriteOnly));
         bad.write(rows[0] + "\n0\t1\t2\n");
         bad.close();
-        const Run refused = gaitsym({"-c", model, "-J", "bad.tsv"}, dir.path());
+        const Run refused = runGaitsym({"-c", model, "-J", "bad.tsv"}, dir.path());
         QCOMPARE(refused.exitCode, 1);
         QVERIFY2(refused.err.contains("bad.tsv:2:1: error: expected 8 numbers, found 3"),
                  qPrintable(refused.err));
@@ -622,7 +518,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString model = writeModel(dir);
-        const Run r = gaitsym({"-c", model, "--summary", "run.json"}, dir.path());
+        const Run r = runGaitsym({"-c", model, "--summary", "run.json"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QFile f(dir.filePath("run.json"));
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -702,7 +598,7 @@ private slots:
             f.resize(0);
             f.write(text.toUtf8());
         }
-        const Run r = gaitsym({"-c", model, "-s", "score.bin", "--summary", "s.json"}, dir.path());
+        const Run r = runGaitsym({"-c", model, "-s", "score.bin", "--summary", "s.json"}, dir.path());
         QVERIFY2(!r.crashed, qPrintable(r.err));
         QCOMPARE(r.exitCode, 0);
         const QString summary = lastSummaryLine(r.err);
@@ -777,7 +673,7 @@ private slots:
         // The default example: eight muscles on cyclic drivers make it hop on flat ground. Both
         // feet (spheres of radius 0.1) are off the ground when their centres are above 0.101 m.
         QTemporaryDir dir;
-        const Run r = gaitsym({"-on", "LeftFoot", "-on", "RightFoot", "-on", "Pelvis"}, dir.path());
+        const Run r = runGaitsym({"-on", "LeftFoot", "-on", "RightFoot", "-on", "Pelvis"}, dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY(lastSummaryLine(r.err).contains("End: time limit"));
         QFile left(dir.filePath("LeftFoot.dump")), right(dir.filePath("RightFoot.dump"));
@@ -834,7 +730,7 @@ private slots:
         if (!QFile::exists(model))
             QSKIP("the shared chimpanzee model is not present");
         QTemporaryDir dir;
-        const Run r = gaitsym(QStringList{"-c", model} + options, dir.path());
+        const Run r = runGaitsym(QStringList{"-c", model} + options, dir.path());
         QCOMPARE(r.exitCode, 0);
         const QString summary = lastSummaryLine(r.err);
         QCOMPARE(summaryValue(summary, "Steps:"), 10001.0);
@@ -849,7 +745,7 @@ private slots:
                  qPrintable(summary));
         // One note for the 52 cylinder wraps in GaitSym 2014's mode, none corrected; --strict
         // does not make notes errors.
-        const Run strict = gaitsym(QStringList{"--check", "--strict", "-c", model} + options);
+        const Run strict = runGaitsym(QStringList{"--check", "--strict", "-c", model} + options);
         QCOMPARE(strict.exitCode, 0);
         QCOMPARE(strict.err.count(": note: "), options.isEmpty() ? 1 : 0);
         QVERIFY2(strict.out.contains(options.isEmpty() ? "1 note(s); corrections: none"
@@ -862,14 +758,14 @@ private slots:
         QTemporaryDir dir;
         // Names in any case, separated by commas and/or spaces; --check shows the set in force.
         const QString model = writeModel(dir, "Corrections=\"UGM-Heat, pid-restart  wrap-reaction\"");
-        const Run check = gaitsym({"--check", "-c", model}, dir.path());
+        const Run check = runGaitsym({"--check", "-c", model}, dir.path());
         QCOMPARE(check.exitCode, 0);
         QVERIFY2(check.out.contains("corrections: ugm-heat, pid-restart, wrap-reaction"),
                  qPrintable(check.out));
         // --corrections overrides the file; all is expanded to its names.
-        const Run overridden = gaitsym({"--check", "--corrections", "none", "-c", model}, dir.path());
+        const Run overridden = runGaitsym({"--check", "--corrections", "none", "-c", model}, dir.path());
         QVERIFY2(overridden.out.contains("corrections: none"), qPrintable(overridden.out));
-        const Run all = gaitsym({"--check", "--corrections", "all", "-c", model}, dir.path());
+        const Run all = runGaitsym({"--check", "--corrections", "all", "-c", model}, dir.path());
         QVERIFY2(all.out.contains("corrections: mac-start-fibre, mac-pmech-sign, mae-first-step, "
                                   "ugm-heat, pid-restart, pid-target-interpolated, wrap-reaction, "
                                   "mac-serial-strain, global-first"),
@@ -878,13 +774,13 @@ private slots:
         // error naming the option.
         const QString bad = writeModel(dir, "Corrections=\"wrap-reaction, wrap-reactions\"", "",
                                        "bad.xml");
-        const Run refused = gaitsym({"--check", "-c", bad}, dir.path());
+        const Run refused = runGaitsym({"--check", "-c", bad}, dir.path());
         QCOMPARE(refused.exitCode, 1);
         QVERIFY2(refused.err.contains("bad.xml:6:80: error: GLOBAL attribute Corrections: unknown "
                                       "correction \"wrap-reactions\": expected none, all or names "
                                       "from mac-start-fibre, mac-pmech-sign"),
                  qPrintable(refused.err));
-        const Run badOption = gaitsym({"--check", "--corrections", "pid", "-c", model}, dir.path());
+        const Run badOption = runGaitsym({"--check", "--corrections", "pid", "-c", model}, dir.path());
         QCOMPARE(badOption.exitCode, 1);
         QVERIFY2(badOption.err.contains("--corrections: unknown correction \"pid\""),
                  qPrintable(badOption.err));
@@ -894,7 +790,7 @@ private slots:
     {
         QTemporaryDir dir;
         const QString model = writeModel(dir, "Corrections=\"all\"");
-        const Run r = gaitsym({"-c", model, "--corrections", "pid-restart,ugm-heat", "--summary",
+        const Run r = runGaitsym({"-c", model, "--corrections", "pid-restart,ugm-heat", "--summary",
                                "run.json", "-t", "0.2", "-M", "state.xml"},
                               dir.path());
         QCOMPARE(r.exitCode, 0);
@@ -909,10 +805,10 @@ private slots:
         QVERIFY(state.open(QIODevice::ReadOnly));
         const QString text = QString::fromUtf8(state.readAll());
         QVERIFY2(text.contains("Corrections=\"ugm-heat pid-restart\""), qPrintable(text));
-        const Run reloaded = gaitsym({"--check", "-c", dir.filePath("state.xml")});
+        const Run reloaded = runGaitsym({"--check", "-c", dir.filePath("state.xml")});
         QVERIFY2(reloaded.out.contains("corrections: ugm-heat, pid-restart"), qPrintable(reloaded.out));
         // None in force: the model state says so.
-        const Run none = gaitsym({"-c", model, "--corrections", "none", "-t", "0.2", "-M",
+        const Run none = runGaitsym({"-c", model, "--corrections", "none", "-t", "0.2", "-M",
                                   "none.xml", "--summary", "none.json"},
                                  dir.path());
         QCOMPARE(none.exitCode, 0);
@@ -929,7 +825,7 @@ private slots:
         // The passive walker on its 3 degree slope: a foot is down when its sphere (radius 0.1)
         // is within 1 mm of the plane 0.0523 x + 0.998631 z = 0.
         QTemporaryDir dir;
-        const Run r = gaitsym({"-c", GAITSYM_EXAMPLES_DIR "/walker.xml", "-on", "LeftFoot", "-on",
+        const Run r = runGaitsym({"-c", GAITSYM_EXAMPLES_DIR "/walker.xml", "-on", "LeftFoot", "-on",
                                "RightFoot", "-on", "Pelvis"},
                               dir.path());
         QCOMPARE(r.exitCode, 0);
@@ -985,5 +881,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestCli)
+GAITSYM_REGISTER_TEST(TestCli)
 #include "tst_cli.moc"

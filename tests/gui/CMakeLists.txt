@@ -4,7 +4,7 @@ if(TARGET gaitsym_gui_lib)
     find_program(XVFB_RUN xvfb-run REQUIRED)
     add_executable(tst_gui tst_gui.cpp)
     set_target_properties(tst_gui PROPERTIES AUTOMOC ON)
-    target_link_libraries(tst_gui PRIVATE gaitsym_gui_lib Qt6::Test)
+    target_link_libraries(tst_gui PRIVATE gaitsym_gui_lib simcore_meshes Qt6::Test)
     target_include_directories(tst_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/renderer)
     target_compile_definitions(tst_gui PRIVATE
         GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"

@@ -4,7 +4,7 @@
 add_executable(tst_renderer tst_renderer.cpp)
 set_target_properties(tst_renderer PROPERTIES AUTOMOC ON)
 target_include_directories(tst_renderer PRIVATE ${PROJECT_SOURCE_DIR}/tests/simcore)
-target_link_libraries(tst_renderer PRIVATE simcore renderer Qt6::Test)
+target_link_libraries(tst_renderer PRIVATE simcore_meshes renderer Qt6::Test)
 target_compile_definitions(tst_renderer PRIVATE
     GAITSYM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 add_test(NAME renderer COMMAND tst_renderer)

@@ -16,7 +16,7 @@ add_executable(tst_simcore
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
 target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tst_simcore PRIVATE simcore Qt6::Test)
+target_link_libraries(tst_simcore PRIVATE simcore_meshes Qt6::Test)
 target_compile_definitions(tst_simcore PRIVATE GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}")
 add_test(NAME simcore COMMAND tst_simcore)
 set_tests_properties(simcore PROPERTIES LABELS "unit")

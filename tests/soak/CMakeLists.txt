@@ -1,7 +1,7 @@
 # Soak test: a long run of the shared chimpanzee model in its own process (labels slow, soak).
 add_executable(tst_soak tst_soak.cpp)
 set_target_properties(tst_soak PROPERTIES AUTOMOC ON)
-target_link_libraries(tst_soak PRIVATE simcore Qt6::Test)
+target_link_libraries(tst_soak PRIVATE simcore_meshes Qt6::Test)
 target_compile_definitions(tst_soak PRIVATE GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"
                                             GAITSYM_SANITIZED=$<BOOL:${GAITSYM_SANITIZE}>)
 add_test(NAME soak_chimpanzee COMMAND tst_soak)

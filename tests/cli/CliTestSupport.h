@@ -1,0 +1,122 @@
+// CliTestSupport: running gaitsym as a script would, and reading what it prints, for the command
+// line's test classes.
+#pragma once
+
+#include <QFile>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+namespace clitest {
+
+
+struct Run {
+    int exitCode = -1;
+    bool crashed = false;
+    QString out, err;
+};
+
+inline Run runGaitsym(const QStringList &arguments, const QString &workingDirectory = QString(),
+            int timeoutMs = 120000)
+{
+    QProcess p;
+    if (!workingDirectory.isEmpty())
+        p.setWorkingDirectory(workingDirectory);
+    p.start(GAITSYM_BINARY, arguments);
+    Run r;
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        r.crashed = true;
+        return r;
+    }
+    r.crashed = p.exitStatus() != QProcess::NormalExit;
+    r.exitCode = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+// The number of steps GaitSym 2014 takes to pass a time limit, adding the step to the time.
+inline int stepsToPass(double limit, double h)
+{
+    double t = 0;
+    int n = 0;
+    while (!(t > limit)) {
+        t += h;
+        ++n;
+    }
+    return n;
+}
+
+// The end-of-run line (the last line starting "Simulation Time:"; a sanitizer runtime may print
+// after it).
+inline QString lastSummaryLine(const QString &err)
+{
+    const QStringList lines = err.split('\n', Qt::SkipEmptyParts);
+    for (qsizetype i = lines.size() - 1; i >= 0; --i)
+        if (lines[i].startsWith("Simulation Time:"))
+            return lines[i];
+    return QString();
+}
+
+inline double summaryValue(const QString &line, const QString &key)
+{
+    const QStringList f = line.split(' ', Qt::SkipEmptyParts);
+    const qsizetype i = f.indexOf(key);
+    return i >= 0 && i + 1 < f.size() ? f[i + 1].toDouble() : NAN;
+}
+
+// The time and the element of a numerical failure's end reason ("End: numerical failure at t =
+// T in ELEMENT (...)"); the element is empty when the line has no such reason.
+struct NumericalFailure {
+    double time = NAN;
+    QString element;
+};
+
+inline NumericalFailure numericalFailure(const QString &summaryLine)
+{
+    NumericalFailure f;
+    const QString marker = "End: numerical failure at t = ";
+    const qsizetype at = summaryLine.indexOf(marker);
+    if (at < 0)
+        return f;
+    const QString rest = summaryLine.mid(at + marker.size());
+    f.time = rest.section(' ', 0, 0).toDouble();
+    const qsizetype in = rest.indexOf(" in ");
+    const qsizetype open = rest.indexOf(" (", in);
+    if (in >= 0 && open > in)
+        f.element = rest.mid(in + 4, open - in - 4);
+    return f;
+}
+
+inline const char *kModel = R"(<?xml version="1.0"?>
+<GAITSYMODE>
+<IOCONTROL OldStyleInputs="false"/>
+<GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-3" ERP="0.2" CFM="1e-10"
+ ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false" BMR="2"
+ TimeLimit="0.5" DistanceTravelledBodyID="Bob" FitnessType="DistanceTravelled" %GLOBAL%/>
+<BODY ID="Bob" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
+ LinearVelocity="1 0 0" AngularVelocity="0 0 0"/>
+<JOINT ID="Bob" Type="Slider" Body1ID="Bob" Body2ID="World" SliderAxis="World 1 0 0"/>
+%EXTRA%
+</GAITSYMODE>
+)";
+
+inline QString writeModel(const QTemporaryDir &dir, const QString &global = QString(),
+                   const QString &extra = QString(), const QString &name = "model.xml")
+{
+    QString text = QString::fromUtf8(kModel);
+    text.replace("%GLOBAL%", global).replace("%EXTRA%", extra);
+    QFile f(dir.filePath(name));
+    if (!f.open(QIODevice::WriteOnly))
+        qFatal("cannot write the test model");
+    f.write(text.toUtf8());
+    return f.fileName();
+}
+
+
+} // namespace clitest
