@@ -12,3 +12,6 @@ if(TARGET gaitsym_gui_lib)
     target_link_libraries(bench_gui PRIVATE gaitsym_gui_lib simcore_meshes Qt6::Test)
     target_compile_definitions(bench_gui PRIVATE GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 endif()
+# gaitsym as a whole process against a baseline binary (tools/bench-process.sh runs it).
+add_executable(bench_process bench_process.cpp)
+target_link_libraries(bench_process PRIVATE Qt6::Core)
