@@ -20,37 +20,36 @@ void noteCorrection(ModelDescription &model, Correction correction, const Source
 
 namespace {
 
-// Notes `correction` when it is not in force and some muscle satisfies `uses`.
-void noteMuscles(ModelDescription &model, Correction correction, const std::string &attribute,
-                 const std::function<bool(const MuscleDescription &)> &uses)
+// Notes `correction` when it is not in force and some element satisfies `uses`, citing the first.
+template <typename Description, typename Uses>
+void noteFirst(ModelDescription &model, Correction correction,
+               const std::vector<Description> &elements, const char *elementName,
+               const std::string &attribute, Uses uses)
 {
     if (model.corrections.has(correction))
         return;
-    const MuscleDescription *first = nullptr;
+    const Description *first = nullptr;
     size_t count = 0;
-    for (const auto &m : model.muscles)
-        if (uses(m)) {
-            first = first ? first : &m;
+    for (const auto &e : elements)
+        if (uses(e)) {
+            first = first ? first : &e;
             ++count;
         }
     if (first)
-        noteCorrection(model, correction, first->location, "MUSCLE", first->id, attribute, count);
+        noteCorrection(model, correction, first->location, elementName, first->id, attribute,
+                       count);
+}
+
+void noteMuscles(ModelDescription &model, Correction correction, const std::string &attribute,
+                 const std::function<bool(const MuscleDescription &)> &uses)
+{
+    noteFirst(model, correction, model.muscles, "MUSCLE", attribute, uses);
 }
 
 void noteControllers(ModelDescription &model, Correction correction,
                      const std::function<bool(const ControllerDescription &)> &uses)
 {
-    if (model.corrections.has(correction))
-        return;
-    const ControllerDescription *first = nullptr;
-    size_t count = 0;
-    for (const auto &c : model.controllers)
-        if (uses(c)) {
-            first = first ? first : &c;
-            ++count;
-        }
-    if (first)
-        noteCorrection(model, correction, first->location, "CONTROLLER", first->id, "", count);
+    noteFirst(model, correction, model.controllers, "CONTROLLER", "", uses);
 }
 
 bool isComplete(const MuscleDescription &m)

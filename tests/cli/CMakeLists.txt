@@ -8,9 +8,10 @@ foreach(example hopper walker)
     string(TOUPPER "${example}" upper)
     set(GAITSYM_${upper}_SCORE "${score}")
 endforeach()
-add_executable(tst_cli main.cpp tst_cli.cpp tst_process.cpp)
+add_executable(tst_cli ${PROJECT_SOURCE_DIR}/tests/common/RegistryMain.cpp tst_cli.cpp
+    tst_process.cpp)
 set_target_properties(tst_cli PROPERTIES AUTOMOC ON)
-target_include_directories(tst_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/simcore)
+target_include_directories(tst_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(tst_cli PRIVATE Qt6::Core Qt6::Gui Qt6::Test)
 target_compile_definitions(tst_cli PRIVATE
     GAITSYM_BINARY="$<TARGET_FILE:gaitsym>"

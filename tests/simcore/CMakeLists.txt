@@ -1,6 +1,6 @@
 # simcore tests: one executable running every test class of the module.
 add_executable(tst_simcore
-    main.cpp
+    ${PROJECT_SOURCE_DIR}/tests/common/RegistryMain.cpp
     tst_dynamics.cpp
     tst_joints.cpp
     tst_contacts.cpp
@@ -15,7 +15,8 @@ add_executable(tst_simcore
     tst_limits.cpp
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
-target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(tst_simcore PRIVATE simcore_meshes Qt6::Test)
 target_compile_definitions(tst_simcore PRIVATE GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}")
 add_test(NAME simcore COMMAND tst_simcore)

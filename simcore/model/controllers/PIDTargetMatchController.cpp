@@ -37,12 +37,13 @@ double PIDTargetMatchController::errorAgainstValueNumber(double time) const
     // GaitSym 2014's GetError(double) resolved to GetError(int): the value number is the time
     // truncated to a whole number.
     const size_t count = m_target->description().times.size();
-    if (time >= 0 && time < double(count))
-        return m_target->errorAt(size_t(time));
+    const double index = std::trunc(time); // as (int)t: −0.5 gives value number 0
+    if (index >= 0 && index < double(count))
+        return m_target->errorAt(size_t(index));
     if (m_target->claimOutOfRangeReport() && m_report)
         m_report("CONTROLLER \"" + m_description.id + "\": at t = " + formatNumber(time) +
                  " the data target \"" + m_target->id() + "\" has no value number " +
-                 formatNumber(std::trunc(time)) + " (it has " + std::to_string(count) +
+                 formatNumber(index) + " (it has " + std::to_string(count) +
                  "), so the error is 0 from here on, as in GaitSym 2014 (the correction "
                  "pid-target-interpolated takes the error against the interpolated targets)");
     return 0;

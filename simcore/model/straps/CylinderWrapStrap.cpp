@@ -132,6 +132,13 @@ bool CylinderWrapStrap::wrapByAngles(const Eigen::Vector3d &o, const Eigen::Vect
     return true;
 }
 
+void CylinderWrapStrap::cylinderAtRest(const Eigen::Vector3d &centre)
+{
+    // The cylinder's rows at its centre with no force: the path does not touch it.
+    for (size_t k = 2; k < m_forcePoints.size(); ++k)
+        m_forcePoints[k] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+}
+
 double CylinderWrapStrap::computeGeometry()
 {
     return m_reaction == Reaction::OnAxis ? computeAsGaitSym2014() : computeWithTangentReaction();
@@ -165,7 +172,7 @@ double CylinderWrapStrap::computeAsGaitSym2014()
         m_wrapping = false;
         m_forcePoints[0] = {m_origin.body, oWorld, Eigen::Vector3d::Zero()};
         m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
-        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        cylinderAtRest(centre);
         return m_lastLength;
     }
     m_wrapping = w.arc > 0;
@@ -175,7 +182,7 @@ double CylinderWrapStrap::computeAsGaitSym2014()
     m_forcePoints[0] = {m_origin.body, oWorld, uo};
     m_forcePoints[1] = {m_insertion.body, iWorld, ui};
     if (!m_wrapping) {
-        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        cylinderAtRest(centre);
         return w.length;
     }
     const Eigen::Vector3d onAxis(0, 0, 0.5 * (w.t1.z() + w.t2.z()));
@@ -214,8 +221,7 @@ double CylinderWrapStrap::computeWithTangentReaction()
         m_wrapping = false;
         m_forcePoints[0] = {m_origin.body, oWorld, Eigen::Vector3d::Zero()};
         m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
-        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
-        m_forcePoints[3] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        cylinderAtRest(centre);
         return m_lastLength;
     }
     m_wrapping = w.arc > 0;
@@ -224,8 +230,7 @@ double CylinderWrapStrap::computeWithTangentReaction()
         const Eigen::Vector3d uo = toWorld(frame, w.originDirection);
         m_forcePoints[0] = {m_origin.body, oWorld, uo};
         m_forcePoints[1] = {m_insertion.body, iWorld, -uo};
-        m_forcePoints[2] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
-        m_forcePoints[3] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
+        cylinderAtRest(centre);
         return w.length;
     }
     const Eigen::Vector3d uo = toWorld(frame, w.originDirection);

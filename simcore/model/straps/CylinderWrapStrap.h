@@ -42,6 +42,7 @@ protected:
 private:
     double computeAsGaitSym2014();
     double computeWithTangentReaction();
+    void cylinderAtRest(const Eigen::Vector3d &centre);
 
     StrapAttachment m_origin, m_insertion;
     Body *m_cylinderBody;

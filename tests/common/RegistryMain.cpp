@@ -1,6 +1,6 @@
-// The simcore test executable: runs every registered test class of the module, or only the one
-// that GAITSYM_TEST_CLASS names (for example GAITSYM_TEST_CLASS=TestMuscles tst_simcore
-// someFunction, since a function name alone is looked for in every class).
+// The main of a module's test executable: runs every registered test class of the module, or
+// only the one that GAITSYM_TEST_CLASS names (for example GAITSYM_TEST_CLASS=TestMuscles
+// tst_simcore someFunction, since a function name alone is looked for in every class).
 #include "TestRegistry.h"
 
 #include <QCoreApplication>
