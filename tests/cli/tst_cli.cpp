@@ -83,7 +83,8 @@ private slots:
                 f.write(QString::fromUtf8(body).arg(i).toUtf8());
             f.write("<BODY ID=\"Cut\" Mass=\"1\" MOI=\"0.1 0.1");
             f.close();
-            const Run r = runGaitsym({"--check", "-c", f.fileName()});
+            // Reading 50 MB takes over a minute in the sanitizer build: a generous time-out.
+            const Run r = runGaitsym({"--check", "-c", f.fileName()}, QString(), 600000);
             QVERIFY(!r.crashed);
             QCOMPARE(r.exitCode, 1);
             QVERIFY2(r.err.contains(QString("%1:%2:").arg(f.fileName()).arg(lines + 1)),
