@@ -8,6 +8,7 @@ file(READ ${GAITSYM_SHADER_DIR}/scene.frag GAITSYM_SCENE_FRAG)
 configure_file(Shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/Shaders.h @ONLY)
 
 add_library(renderer STATIC
+    Bounds.cpp
     Camera.cpp
     GlFunctions.cpp
     MovieWriter.cpp

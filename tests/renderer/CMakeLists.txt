@@ -16,3 +16,10 @@ set_target_properties(tst_picking PROPERTIES AUTOMOC ON)
 target_link_libraries(tst_picking PRIVATE renderer Qt6::Test)
 add_test(NAME picking COMMAND tst_picking)
 set_tests_properties(picking PROPERTIES LABELS "unit;render")
+
+# Scene bounds: the world box of meshes, placeholder boxes and geoms, worked out by hand.
+add_executable(tst_bounds tst_bounds.cpp)
+set_target_properties(tst_bounds PROPERTIES AUTOMOC ON)
+target_link_libraries(tst_bounds PRIVATE renderer Qt6::Test)
+add_test(NAME renderer_bounds COMMAND tst_bounds)
+set_tests_properties(renderer_bounds PROPERTIES LABELS "unit;render")
