@@ -1,6 +1,7 @@
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
     MainWindow.cpp
+    ModelDocument.cpp
     ModelEditor.cpp
     Preferences.cpp
     PlotDock.cpp

@@ -33,6 +33,7 @@
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
+#include <QShortcut>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTextBlock>
@@ -43,11 +44,24 @@ namespace gaitsym::gui {
 
 namespace {
 constexpr int kMaxRecent = 10;
+
+// The platform's key for a standard action, or ours where the platform has none.
+QList<QKeySequence> standardKeys(QKeySequence::StandardKey key, const char *fallback = nullptr)
+{
+    const QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    return keys.isEmpty() && fallback ? QList<QKeySequence>{QKeySequence(fallback)} : keys;
+}
+
+QAction *addWithKeys(QMenu *menu, const QString &text, const QList<QKeySequence> &keys)
+{
+    QAction *a = menu->addAction(text);
+    a->setShortcuts(keys);
+    return a;
+}
 } // namespace
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
 {
-    setWindowTitle("GaitSym");
     setAcceptDrops(true);
     m_viewport = new Viewport(this);
 
@@ -65,19 +79,37 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     bannerLayout->addWidget(bannerIgnore);
     m_banner->setStyleSheet("background: #fff3c4;");
     m_banner->hide();
-    connect(bannerReload, &QPushButton::clicked, this, [this] {
-        m_banner->hide();
-        reload();
-    });
+    connect(bannerReload, &QPushButton::clicked, this, &MainWindow::reload);
     connect(bannerIgnore, &QPushButton::clicked, m_banner, &QWidget::hide);
     layout->addWidget(m_banner);
     layout->addWidget(m_viewport, 1);
+    // The run's readout has a line of its own under the view, so that the status bar's
+    // messages (the 3D cursor's coordinates) have the whole width.
+    m_readout = new QLabel("No model", central);
+    m_readout->setObjectName("Readout");
+    m_readout->setContentsMargins(6, 2, 6, 2);
+    m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_readout);
     setCentralWidget(central);
 
-    m_readout = new QLabel("No model", this);
-    statusBar()->addPermanentWidget(m_readout);
+    m_fps = new QLabel(this);
+    m_fps->setObjectName("FramesPerSecond");
+    statusBar()->addPermanentWidget(m_fps);
+    m_fpsTimer.setInterval(1000);
+    connect(&m_fpsTimer, &QTimer::timeout, this, &MainWindow::updateFps);
 
     buildDocks();
+    m_document = new ModelDocument(m_editor, this);
+    connect(m_document, &ModelDocument::pathChanged, this, &MainWindow::updateTitle);
+    connect(m_document, &ModelDocument::fileChanged, this, &MainWindow::fileChangedOnDisk);
+    connect(m_document, &ModelDocument::saved, this, [this](const QString &path) {
+        statusBar()->showMessage("Saved " + path, 3000);
+        addRecent(path);
+        m_banner->hide();
+    });
+    connect(m_editor->document(), &QTextDocument::modificationChanged, this,
+            &QWidget::setWindowModified);
+    updateTitle();
     buildMenus();
 
     m_worker = new SimulationWorker();
@@ -89,7 +121,6 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_thread.setObjectName("simulation");
     m_thread.start();
     QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection, Q_ARG(int, m_stride));
-    connect(&m_watcher, &QFileSystemWatcher::fileChanged, this, &MainWindow::fileChangedOnDisk);
     buildPlotDock();
     buildViewDock();
     // Any dock can be closed, and the window's layout is kept across runs: the View menu's
@@ -114,11 +145,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(m_worker, &SimulationWorker::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 10000); });
 
+    // The window's size, place and layout as the user left them (1200 × 800 the first time).
     QSettings settings;
-    restoreGeometry(settings.value("MainWindowGeometry").toByteArray());
+    if (!restoreGeometry(settings.value("MainWindowGeometry").toByteArray()))
+        resize(1200, 800);
     restoreState(settings.value("MainWindowState").toByteArray());
     updateRecentMenu();
-    resize(1200, 800);
 }
 
 MainWindow::~MainWindow()
@@ -144,15 +176,21 @@ void MainWindow::buildDocks()
     auto *v = new QVBoxLayout(panel);
     v->setContentsMargins(2, 2, 2, 2);
     m_editor = new ModelEditor(panel);
-    m_editor->setLineWrapMode(QPlainTextEdit::NoWrap);
+    m_editor->setLineWrapMode(QSettings().value("EditorWrapLines", true).toBool()
+                                  ? QPlainTextEdit::WidgetWidth
+                                  : QPlainTextEdit::NoWrap);
     m_editor->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     new XmlHighlighter(m_editor->document());
+    buildFindBar(panel, v);
     auto *buttons = new QHBoxLayout();
     auto *apply = new QPushButton("Apply", panel);
-    apply->setToolTip("Load the edited text into the simulation, keeping the camera");
+    apply->setToolTip("Load the edited text into the simulation, keeping the camera (the file "
+                      "is not changed)");
     auto *save = new QPushButton("Save", panel);
+    auto *saveAs = new QPushButton("Save As…", panel);
     buttons->addWidget(apply);
     buttons->addWidget(save);
+    buttons->addWidget(saveAs);
     buttons->addStretch(1);
     v->addWidget(m_editor, 1);
     v->addLayout(buttons);
@@ -162,16 +200,109 @@ void MainWindow::buildDocks()
     resizeDocks({editorDock}, {380}, Qt::Horizontal);
     connect(apply, &QPushButton::clicked, this, &MainWindow::applyEditor);
     connect(save, &QPushButton::clicked, this, &MainWindow::saveEditor);
+    connect(saveAs, &QPushButton::clicked, this, &MainWindow::saveEditorAs);
+}
+
+void MainWindow::buildFindBar(QWidget *panel, QVBoxLayout *layout)
+{
+    // Edit ▸ Find shows it; Return finds the next match, Shift+Return the previous, Escape
+    // hides it. The search wraps round the end of the text.
+    m_findBar = new QWidget(panel);
+    auto *h = new QHBoxLayout(m_findBar);
+    h->setContentsMargins(0, 0, 0, 0);
+    m_findText = new QLineEdit(m_findBar);
+    m_findText->setObjectName("FindText");
+    m_findText->setPlaceholderText("Find in the model file");
+    m_findText->setClearButtonEnabled(true);
+    auto *next = new QPushButton("Next", m_findBar);
+    auto *previous = new QPushButton("Previous", m_findBar);
+    auto *close = new QPushButton("Close", m_findBar);
+    h->addWidget(m_findText, 1);
+    h->addWidget(next);
+    h->addWidget(previous);
+    h->addWidget(close);
+    layout->addWidget(m_findBar);
+    m_findBar->hide();
+    connect(m_findText, &QLineEdit::returnPressed, this,
+            [this] { findInEditor(QGuiApplication::keyboardModifiers() & Qt::ShiftModifier); });
+    connect(next, &QPushButton::clicked, this, [this] { findInEditor(false); });
+    connect(previous, &QPushButton::clicked, this, [this] { findInEditor(true); });
+    connect(close, &QPushButton::clicked, m_findBar, &QWidget::hide);
+    auto *escape = new QShortcut(QKeySequence(Qt::Key_Escape), m_findBar, m_findBar, &QWidget::hide,
+                                 Qt::WidgetWithChildrenShortcut);
+    (void)escape;
+}
+
+void MainWindow::findInEditor(bool backwards)
+{
+    const QString text = m_findText->text();
+    if (text.isEmpty())
+        return;
+    const QTextDocument::FindFlags flags =
+        backwards ? QTextDocument::FindBackward : QTextDocument::FindFlags();
+    if (m_editor->find(text, flags))
+        return;
+    // Round the end (or the start) and once more.
+    QTextCursor wrapped(m_editor->document());
+    wrapped.movePosition(backwards ? QTextCursor::End : QTextCursor::Start);
+    const QTextCursor found = m_editor->document()->find(text, wrapped, flags);
+    if (found.isNull()) {
+        statusBar()->showMessage("Not found: " + text, 3000);
+        return;
+    }
+    m_editor->setTextCursor(found);
+    statusBar()->showMessage("Found " + text + " from the " + (backwards ? "end" : "start"), 3000);
+}
+
+void MainWindow::buildEditMenu()
+{
+    QMenu *edit = m_editMenu = menuBar()->addMenu("&Edit");
+    QAction *undo = addWithKeys(edit, "&Undo", standardKeys(QKeySequence::Undo, "Ctrl+Z"));
+    QAction *redo = addWithKeys(edit, "&Redo", standardKeys(QKeySequence::Redo, "Ctrl+Shift+Z"));
+    connect(undo, &QAction::triggered, m_editor, &QPlainTextEdit::undo);
+    connect(redo, &QAction::triggered, m_editor, &QPlainTextEdit::redo);
+    undo->setEnabled(false);
+    redo->setEnabled(false);
+    connect(m_editor, &QPlainTextEdit::undoAvailable, undo, &QAction::setEnabled);
+    connect(m_editor, &QPlainTextEdit::redoAvailable, redo, &QAction::setEnabled);
+    edit->addSeparator();
+    connect(addWithKeys(edit, "&Find…", standardKeys(QKeySequence::Find, "Ctrl+F")),
+            &QAction::triggered, this, [this] {
+                m_findBar->show();
+                m_findText->setFocus();
+                m_findText->selectAll();
+            });
+    connect(addWithKeys(edit, "Find &Next", standardKeys(QKeySequence::FindNext, "F3")),
+            &QAction::triggered, this, [this] { findInEditor(false); });
+    connect(
+        addWithKeys(edit, "Find &Previous", standardKeys(QKeySequence::FindPrevious, "Shift+F3")),
+        &QAction::triggered, this, [this] { findInEditor(true); });
+    QAction *wrap = edit->addAction("&Wrap Lines");
+    wrap->setCheckable(true);
+    wrap->setChecked(m_editor->lineWrapMode() != QPlainTextEdit::NoWrap);
+    connect(wrap, &QAction::toggled, this, [this](bool on) {
+        m_editor->setLineWrapMode(on ? QPlainTextEdit::WidgetWidth : QPlainTextEdit::NoWrap);
+        QSettings().setValue("EditorWrapLines", on);
+    });
+    edit->addSeparator();
+    edit->addAction("&Apply", QKeySequence("Ctrl+Return"), this, &MainWindow::applyEditor);
 }
 
 void MainWindow::buildMenus()
 {
     QMenu *file = menuBar()->addMenu("&File");
-    file->addAction("&New from Geometry…", QKeySequence::New, this,
+    // Ctrl+N (the platform's New) is left for a new empty model.
+    file->addAction("New from &Geometry…", QKeySequence("Ctrl+Shift+N"), this,
                     &MainWindow::newFromGeometryDialog);
-    file->addAction("&Open…", QKeySequence::Open, this, &MainWindow::openDialog);
+    connect(addWithKeys(file, "&Open…", standardKeys(QKeySequence::Open)), &QAction::triggered,
+            this, &MainWindow::openDialog);
     m_recentMenu = file->addMenu("Open &Recent");
     file->addAction("&Reload", QKeySequence("Ctrl+R"), this, &MainWindow::reload);
+    connect(addWithKeys(file, "&Save", standardKeys(QKeySequence::Save, "Ctrl+S")),
+            &QAction::triggered, this, &MainWindow::saveEditor);
+    connect(addWithKeys(file, "Save &As…", standardKeys(QKeySequence::SaveAs, "Ctrl+Shift+S")),
+            &QAction::triggered, this, &MainWindow::saveEditorAs);
+    file->addSeparator();
     file->addAction("Save Model &State As…", this, [this] { saveModelStateDialog(false); });
     file->addAction("Save Model State (&World) As…", this, [this] { saveModelStateDialog(true); });
     file->addSeparator();
@@ -186,7 +317,7 @@ void MainWindow::buildMenus()
             stopRecording();
             return;
         }
-        const QString path = QFileDialog::getSaveFileName(
+        const QString path = fileNamePrompts().saveFileName(
             this, "Record a movie", QFileInfo(m_file).absoluteDir().filePath("movie.mp4"),
             "MP4 movies (*.mp4)");
         if (path.isEmpty() || !startMovie(path)) {
@@ -195,22 +326,40 @@ void MainWindow::buildMenus()
         }
     });
     file->addSeparator();
-    file->addAction("&Preferences…", QKeySequence::Preferences, this,
-                    &MainWindow::preferencesDialog);
+    connect(addWithKeys(file, "&Preferences…", standardKeys(QKeySequence::Preferences)),
+            &QAction::triggered, this, &MainWindow::preferencesDialog);
     file->addSeparator();
-    file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+    connect(addWithKeys(file, "&Quit", standardKeys(QKeySequence::Quit, "Ctrl+Q")),
+            &QAction::triggered, this, &QWidget::close);
+
+    buildEditMenu();
 
     QMenu *sim = menuBar()->addMenu("&Simulation");
     m_runAction = sim->addAction("&Run", QKeySequence("Space"), this, &MainWindow::toggleRun);
-    sim->addAction("&Step", QKeySequence("Ctrl+T"), this, [this] { stepSimulation(1); });
-    sim->addAction("Step &Frame", QKeySequence("Ctrl+F"), this, &MainWindow::stepFrame);
-    sim->addAction("Res&tart", QKeySequence("Ctrl+Shift+R"), this, &MainWindow::restartSimulation);
+    QAction *step =
+        sim->addAction("&Step", QKeySequence("Ctrl+T"), this, [this] { stepSimulation(1); });
+    // Ctrl+F (GaitSym 2014's) is the platform's Find.
+    QAction *stepFrame =
+        sim->addAction("Step &Frame", QKeySequence("Ctrl+Shift+T"), this, &MainWindow::stepFrame);
+    QAction *restart = sim->addAction("Res&tart", QKeySequence("Ctrl+Shift+R"), this,
+                                      &MainWindow::restartSimulation);
+    sim->addSeparator();
+    QAction *realTime = sim->addAction("Real T&ime");
+    realTime->setCheckable(true);
+    realTime->setToolTip("Simulated time keeps pace with the clock");
+    connect(realTime, &QAction::toggled, this, &MainWindow::setRealTime);
+    sim->addAction("Time &Limit…", this, &MainWindow::timeLimitDialog);
+    sim->addAction("&Output Selection…", this, &MainWindow::outputDialog);
 
     QMenu *view = m_viewMenu = menuBar()->addMenu("&View");
-    view->addAction("&Front", QKeySequence("Ctrl+1"), this, &MainWindow::showFrontView);
-    view->addAction("&Right", QKeySequence("Ctrl+2"), this, &MainWindow::showRightView);
-    view->addAction("&Top", QKeySequence("Ctrl+3"), this, &MainWindow::showTopView);
+    QAction *front =
+        view->addAction("&Front", QKeySequence("Ctrl+1"), this, &MainWindow::showFrontView);
+    QAction *right =
+        view->addAction("&Right", QKeySequence("Ctrl+2"), this, &MainWindow::showRightView);
+    QAction *top = view->addAction("&Top", QKeySequence("Ctrl+3"), this, &MainWindow::showTopView);
     view->addAction("Frame the &Model", QKeySequence("Ctrl+0"), m_viewport, &Viewport::frameScene);
+    view->addAction("Save &Default View", this, &MainWindow::saveDefaultView);
+    view->addAction("&Load Default View", this, &MainWindow::loadDefaultView);
     view->addSeparator();
     struct Toggle {
         const char *name;
@@ -243,38 +392,65 @@ void MainWindow::buildMenus()
     }
 
     QMenu *help = menuBar()->addMenu("&Help");
-    help->addAction("&Keyboard Shortcuts", this, [this] {
-        QMessageBox::information(this, "Keyboard shortcuts",
-                                 "Space: run / pause\nCtrl+T: one step\nCtrl+F: one display "
-                                 "frame\nCtrl+Shift+R: restart\nCtrl+R: reload the file\n"
-                                 "Ctrl+1/2/3: front, right, top view\nCtrl+0: frame the model\n"
-                                 "Left drag: orbit; right drag: pan; wheel: zoom\n"
-                                 "Shift+click: put the 3D cursor on a body (its coordinates go "
-                                 "to the clipboard)\nX, Y, Z: move the 3D cursor by +Nudge "
-                                 "(with Shift: -Nudge); S: snap it to the Nudge grid");
-    });
-    help->addAction("&About GaitSym", this, [this] {
-        QMessageBox::about(
-            this, "About GaitSym",
-            QString("GaitSym %1\nQt %2\n%3")
-                .arg(QApplication::applicationVersion(), qVersion(), m_viewport->glDescription()));
-    });
+    connect(addWithKeys(help, "&Keyboard Shortcuts", standardKeys(QKeySequence::HelpContents)),
+            &QAction::triggered, this, [this] {
+                QMessageBox box(QMessageBox::NoIcon, "Keyboard shortcuts", shortcutsText(),
+                                QMessageBox::Close, this);
+                box.setTextFormat(Qt::RichText);
+                box.exec();
+            });
+    help->addAction("&About GaitSym", this,
+                    [this] { QMessageBox::about(this, "About GaitSym", aboutText()); });
 
+    // The toolbar shares the menus' actions (and so their state and shortcuts).
     QToolBar *bar = addToolBar("Simulation");
     bar->setObjectName("SimulationToolbar");
-    bar->addAction(m_runAction);
-    bar->addAction("Step", this, [this] { stepSimulation(1); });
-    bar->addAction("Step Frame", this, &MainWindow::stepFrame);
-    bar->addAction("Restart", this, &MainWindow::restartSimulation);
+    for (QAction *a : {m_runAction, step, stepFrame, restart, realTime})
+        bar->addAction(a);
     bar->addSeparator();
-    bar->addAction("Front", this, &MainWindow::showFrontView);
-    bar->addAction("Right", this, &MainWindow::showRightView);
-    bar->addAction("Top", this, &MainWindow::showTopView);
+    for (QAction *a : {front, right, top})
+        bar->addAction(a);
     bar->addWidget(new QLabel(" Follow: ", bar));
     m_follow = new QComboBox(bar);
+    m_follow->setObjectName("Follow");
+    // As wide as the longest body ID, whatever the model.
+    m_follow->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_follow->setMinimumContentsLength(8);
     m_follow->addItem("(none)");
     bar->addWidget(m_follow);
+    connect(m_follow, &QComboBox::textActivated, this,
+            [this](const QString &text) { m_followChoice = text == "(none)" ? QString() : text; });
     connect(m_follow, &QComboBox::currentTextChanged, this, &MainWindow::setFollowBody);
+}
+
+QString MainWindow::shortcutsText() const
+{
+    // Every menu action with a shortcut, in menu order, then the viewport's own keys.
+    QString rows;
+    for (QAction *top : menuBar()->actions()) {
+        QList<QAction *> actions = top->menu()->actions();
+        for (int i = 0; i < actions.size(); ++i) {
+            QAction *a = actions[i];
+            if (a->menu())
+                actions += a->menu()->actions();
+            if (a->shortcut().isEmpty())
+                continue;
+            QStringList keys;
+            for (const QKeySequence &k : a->shortcuts())
+                keys.push_back(k.toString(QKeySequence::NativeText).toHtmlEscaped());
+            rows += QString("<tr><td>%1 ▸ %2</td><td>%3</td></tr>")
+                        .arg(QString(top->text()).remove('&'), QString(a->text()).remove('&'),
+                             keys.join(", "));
+        }
+    }
+    const char *viewKeys[][2] = {
+        {"Left drag / right drag / wheel", "orbit / pan / zoom"},
+        {"Shift+click", "put the 3D cursor on a body (its coordinates go to the clipboard)"},
+        {"X, Y, Z", "move the 3D cursor by +Nudge (with a modifier: −Nudge)"},
+        {"S", "snap the 3D cursor to the Nudge grid"}};
+    for (const auto &k : viewKeys)
+        rows += QString("<tr><td>View: %1</td><td>%2</td></tr>").arg(k[0], k[1]);
+    return "<table cellspacing=4>" + rows + "</table>";
 }
 
 void MainWindow::buildViewDock()
@@ -293,7 +469,8 @@ void MainWindow::buildPlotDock()
     addDockWidget(Qt::BottomDockWidgetArea, m_plot);
     connect(this, &MainWindow::modelLoaded, m_plot,
             [this] { m_plot->setQuantities(m_info.quantities); });
-    connect(this, &MainWindow::frameShown, m_plot, [this] { m_plot->addSample(m_lastStatus); });
+    connect(m_plot, &PlotDock::quantityChosen, m_worker, &SimulationWorker::setPlotQuantity);
+    connect(this, &MainWindow::frameShown, m_plot, [this] { m_plot->addSamples(m_lastStatus); });
 }
 
 void MainWindow::connectCursor()
@@ -332,56 +509,71 @@ void MainWindow::showCursor()
 
 void MainWindow::openDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(
+    const QString path = fileNamePrompts().openFileName(
         this, "Open a model", QFileInfo(m_file).absolutePath(), "GaitSym models (*.xml);;All (*)");
     if (!path.isEmpty())
         openFile(path);
 }
 
-void MainWindow::openFile(const QString &path)
+bool MainWindow::openFile(const QString &path)
 {
-    m_pendingFile = QFileInfo(path).absoluteFilePath();
-    m_keepCamera = false;
+    if (!m_document->maybeReplace("Opening " + QFileInfo(path).fileName()))
+        return false;
+    startLoad(path, LoadKind::Open);
+    return true;
+}
+
+void MainWindow::startLoad(const QString &path, LoadKind kind)
+{
+    m_pendingLoad = kind;
     statusBar()->showMessage("Loading " + path + "…");
-    QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection, Q_ARG(QString, m_pendingFile),
+    QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection,
+                              Q_ARG(QString, QFileInfo(path).absoluteFilePath()),
                               Q_ARG(QString, m_preferences.graphicsPath));
+}
+
+void MainWindow::updateTitle()
+{
+    const QString path = m_document->path();
+    setWindowTitle(path.isEmpty() ? QString("GaitSym[*]")
+                                  : QFileInfo(path).fileName() + "[*] — GaitSym");
+    setWindowFilePath(path);
 }
 
 void MainWindow::reload()
 {
-    if (m_file.isEmpty())
+    // The editor's file, into the editor and the simulation: the editor never keeps text
+    // older than the file.
+    const QString path = m_document->path();
+    if (path.isEmpty() || !m_document->maybeReplace("Reloading " + QFileInfo(path).fileName()))
         return;
-    m_pendingFile = m_file;
-    m_keepCamera = true;
-    QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection, Q_ARG(QString, m_file),
-                              Q_ARG(QString, m_preferences.graphicsPath));
+    m_banner->hide();
+    if (!m_document->load(path)) {
+        statusBar()->showMessage("Cannot read " + path, 5000);
+        return;
+    }
+    startLoad(path, LoadKind::Reload);
 }
 
 void MainWindow::applyEditor()
 {
-    if (m_file.isEmpty())
+    const QString path = m_document->path();
+    if (path.isEmpty())
         return;
-    m_pendingFile = m_file;
-    m_keepCamera = true;
+    m_pendingLoad = LoadKind::Apply;
     QMetaObject::invokeMethod(m_worker, "loadText", Qt::QueuedConnection,
-                              Q_ARG(QString, m_editor->toPlainText()), Q_ARG(QString, m_file),
+                              Q_ARG(QString, m_editor->toPlainText()), Q_ARG(QString, path),
                               Q_ARG(QString, m_preferences.graphicsPath));
 }
 
 bool MainWindow::saveEditor()
 {
-    if (m_file.isEmpty())
-        return false;
-    QSaveFile out(m_file);
-    m_watcher.removePath(m_file);
-    const bool ok = out.open(QIODevice::WriteOnly) &&
-                    out.write(m_editor->toPlainText().toUtf8()) >= 0 && out.commit();
-    m_watcher.addPath(m_file);
-    if (!ok)
-        QMessageBox::warning(this, "Save", "Cannot write " + m_file + ": " + out.errorString());
-    else
-        statusBar()->showMessage("Saved " + m_file, 3000);
-    return ok;
+    return m_document->save();
+}
+
+bool MainWindow::saveEditorAs()
+{
+    return m_document->saveAs();
 }
 
 void MainWindow::runSimulation()
@@ -419,7 +611,7 @@ void MainWindow::stepFrame()
 
 void MainWindow::restartSimulation()
 {
-    m_keepCamera = true;
+    m_pendingLoad = LoadKind::Restart;
     QMetaObject::invokeMethod(m_worker, "restart", Qt::QueuedConnection);
 }
 
@@ -468,50 +660,86 @@ void MainWindow::showViewFrom(const Eigen::Vector3d &direction)
 
 void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &items)
 {
-    const bool sameFile = info.fileName == m_file;
-    if (!m_file.isEmpty())
-        m_watcher.removePath(m_file);
-    m_file = QFileInfo(info.fileName).absoluteFilePath();
-    m_watcher.addPath(m_file);
+    const LoadKind kind = m_pendingLoad;
+    m_pendingLoad = LoadKind::Restart; // what the worker sends unasked: a restart's rebuild
+    const QString file = QFileInfo(info.fileName).absoluteFilePath();
+    const bool sameFile = file == m_file;
+    m_file = file;
     m_info = info;
     ++m_loadsCompleted;
-    addRecent(m_file);
-    setWindowTitle("GaitSym — " + QFileInfo(m_file).fileName());
-    showDiagnostics(items, QString("Loaded %1: %2 bodies, %3 warning(s)")
-                               .arg(m_file)
-                               .arg(info.bodies.size())
-                               .arg(items.size()));
-    if (!m_keepCamera || !sameFile)
-        loadEditorFromDisk();
+    if (kind == LoadKind::Open) {
+        // The editor shows the file just opened (the user was asked about unsaved text).
+        if (!m_document->load(m_file))
+            statusBar()->showMessage("Cannot read " + m_file + " into the editor", 5000);
+        m_banner->hide();
+    }
+    if (kind != LoadKind::Restart)
+        addRecent(m_file);
+    QString headline = QString("Loaded %1: %2 bodies, %3 warning(s)")
+                           .arg(m_file)
+                           .arg(info.bodies.size())
+                           .arg(items.size());
+    if (kind == LoadKind::Apply && m_document->isModified())
+        headline = QString("Applied the editor's unsaved text of %1 (the file is unchanged): %2 "
+                           "bodies, %3 warning(s)")
+                       .arg(QFileInfo(m_file).fileName())
+                       .arg(info.bodies.size())
+                       .arg(items.size());
+    showDiagnostics(items, headline);
+    // Another model starts with its own TrackBodyID; the same one keeps the user's choice.
+    if (!sameFile || kind == LoadKind::Open)
+        m_followChoice.reset();
+    chooseFollow(info.bodies, info.trackBody);
+    statusBar()->showMessage(
+        kind == LoadKind::Apply ? "Applied the editor's text" : "Loaded " + m_file, 3000);
+    if (kind == LoadKind::Open) {
+        m_lastStatus = RunStatus();
+        m_needsFraming = true;
+    }
+    emit modelLoaded();
+}
+
+void MainWindow::chooseFollow(const QStringList &bodies, const QString &trackBody)
+{
+    // The user's choice while its body exists, else TrackBodyID, else none.
+    QString follow;
+    if (m_followChoice && (m_followChoice->isEmpty() || bodies.contains(*m_followChoice)))
+        follow = *m_followChoice;
+    else if (bodies.contains(trackBody))
+        follow = trackBody;
     {
         const QSignalBlocker block(m_follow);
         m_follow->clear();
         m_follow->addItem("(none)");
-        m_follow->addItems(info.bodies);
-        m_follow->setCurrentText(info.trackBody.isEmpty() ? "(none)" : info.trackBody);
+        m_follow->addItems(bodies);
+        m_follow->setCurrentText(follow.isEmpty() ? "(none)" : follow);
     }
-    m_viewport->camera().tracking =
-        info.trackBody.isEmpty() ? render::Tracking::None : render::Tracking::FollowX;
-    statusBar()->showMessage("Loaded " + m_file, 3000);
-    m_banner->hide();
-    if (!m_keepCamera) {
-        m_lastStatus = RunStatus();
-        m_pendingFile.clear();
-        m_needsFraming = true;
-    }
-    m_keepCamera = false;
-    emit modelLoaded();
+    const double offset = m_viewport->camera().trackingOffset;
+    setFollowBody(follow);
+    // The same body followed as before keeps the camera's offset from it.
+    if (!follow.isEmpty())
+        m_viewport->camera().trackingOffset = offset;
 }
 
 void MainWindow::onLoadFailed(const QString &file, const QList<DiagnosticItem> &items)
 {
+    const LoadKind kind = m_pendingLoad;
+    m_pendingLoad = LoadKind::Restart;
     ++m_loadsFailed;
-    showDiagnostics(items, QString("%1 could not be opened: %2 problem(s); the previous model "
-                                   "is still loaded")
-                               .arg(file)
-                               .arg(items.size()));
-    statusBar()->showMessage("Could not open " + file, 5000);
-    m_keepCamera = false;
+    const QString name = QFileInfo(file).fileName();
+    if (kind == LoadKind::Apply) {
+        showDiagnostics(items, QString("The editor's text of %1 has %2 problem(s) and was not "
+                                       "applied; the previous model is still loaded")
+                                   .arg(name)
+                                   .arg(items.size()));
+        statusBar()->showMessage("The editor's text has problems", 5000);
+    } else {
+        showDiagnostics(items, QString("%1 could not be opened: %2 problem(s); the previous "
+                                       "model is still loaded")
+                                   .arg(file)
+                                   .arg(items.size()));
+        statusBar()->showMessage("Could not open " + file, 5000);
+    }
     emit modelFailed();
 }
 
@@ -536,11 +764,15 @@ void MainWindow::diagnosticActivated(QListWidgetItem *item)
     const QString file = item->data(Qt::UserRole).toString();
     if (line <= 0)
         return;
-    if (QFileInfo(file).absoluteFilePath() != m_file && QFileInfo::exists(file)) {
-        // A diagnostic about another file (a failed open): show that file.
-        QFile f(file);
-        if (f.open(QIODevice::ReadOnly))
-            m_editor->setPlainText(QString::fromUtf8(f.read(64 << 20)));
+    const QString absolute = QFileInfo(file).absoluteFilePath();
+    if (!file.isEmpty() && absolute != m_document->path() && QFileInfo::exists(file)) {
+        // A diagnostic about another file (a failed open): the editor shows that file, and
+        // Save and Apply work on it.
+        if (!m_document->maybeReplace("Showing " + QFileInfo(file).fileName()))
+            return;
+        if (!m_document->load(absolute))
+            return;
+        m_banner->hide();
     }
     m_editor->goToLine(line);
     m_editor->setFocus();
@@ -551,6 +783,15 @@ void MainWindow::onFrame(std::shared_ptr<const scene::Scene> scene, const RunSta
     m_lastStatus = status;
     ++m_framesReceived;
     m_viewport->setScene(std::move(scene));
+    if (status.running && !m_fpsTimer.isActive()) {
+        m_fpsClock.start();
+        m_fpsFrames = m_viewport->framesDrawn();
+        m_fpsTimer.start();
+        m_fps->setText("– fps");
+    } else if (!status.running && m_fpsTimer.isActive()) {
+        m_fpsTimer.stop();
+        m_fps->clear();
+    }
     if (m_needsFraming) {
         m_viewport->frameScene();
         m_needsFraming = false;
@@ -600,23 +841,21 @@ void MainWindow::updateRecentMenu()
     m_recentMenu->setEnabled(!kept.isEmpty());
 }
 
-void MainWindow::loadEditorFromDisk()
+void MainWindow::updateFps()
 {
-    QFile f(m_file);
-    if (f.open(QIODevice::ReadOnly))
-        m_editor->setPlainText(QString::fromUtf8(f.read(64 << 20)));
+    // Frames the viewport drew in the last second (or so) of running.
+    const double seconds = m_fpsClock.restart() / 1000.0;
+    const int drawn = m_viewport->framesDrawn();
+    if (seconds > 0)
+        m_fps->setText(QString("%1 fps").arg((drawn - m_fpsFrames) / seconds, 0, 'f', 1));
+    m_fpsFrames = drawn;
 }
 
 void MainWindow::fileChangedOnDisk(const QString &path)
 {
-    if (path != m_file)
-        return;
     m_bannerText->setText(QFileInfo(path).fileName() +
                           " has changed on disk. Reload it (your camera stays where it is)?");
     m_banner->show();
-    // Editors that replace the file remove it from the watch list.
-    if (!m_watcher.files().contains(path) && QFileInfo::exists(path))
-        m_watcher.addPath(path);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent *event)
@@ -629,13 +868,19 @@ void MainWindow::dropEvent(QDropEvent *event)
 {
     const QList<QUrl> urls = event->mimeData()->urls();
     if (!urls.isEmpty() && urls.first().isLocalFile()) {
-        openFile(urls.first().toLocalFile());
         event->acceptProposedAction();
+        // The question about unsaved text comes after the drop has finished.
+        const QString path = urls.first().toLocalFile();
+        QTimer::singleShot(0, this, [this, path] { openFile(path); });
     }
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
+    if (!m_document->maybeReplace("Quitting")) {
+        event->ignore();
+        return;
+    }
     QSettings settings;
     settings.setValue("MainWindowGeometry", saveGeometry());
     settings.setValue("MainWindowState", saveState());
@@ -690,7 +935,7 @@ QString MainWindow::aboutText() const
 
 void MainWindow::newFromGeometryDialog()
 {
-    const QStringList files = QFileDialog::getOpenFileNames(
+    const QStringList files = fileNamePrompts().openFileNames(
         this, "New model from meshes", QString(), "Meshes (*.obj *.stl *.ply);;All (*)");
     if (!files.isEmpty())
         newFromGeometry(files);
@@ -698,7 +943,7 @@ void MainWindow::newFromGeometryDialog()
 
 void MainWindow::newFromGeometry(const QStringList &meshFiles)
 {
-    if (meshFiles.isEmpty())
+    if (meshFiles.isEmpty() || !m_document->maybeReplace("A new model from geometry"))
         return;
     QString bodies;
     for (int i = 0; i < meshFiles.size(); ++i)
@@ -725,7 +970,7 @@ void MainWindow::newFromGeometry(const QStringList &meshFiles)
 )xml")
                              .arg(bodies);
     // Like GaitSym 2014, the model is not saved for the user: it lives in a temporary folder
-    // until Save in the editor writes it, or it is saved elsewhere from the editor's text.
+    // until File ▸ Save As writes it where the user wants it.
     if (m_newModelFolder.isEmpty() || !QFileInfo(m_newModelFolder).isDir()) {
         QTemporaryDir dir(QDir::tempPath() + "/gaitsym-new-XXXXXX");
         dir.setAutoRemove(false);
@@ -738,7 +983,7 @@ void MainWindow::newFromGeometry(const QStringList &meshFiles)
         QMessageBox::warning(this, "New from Geometry", "Cannot write " + path);
         return;
     }
-    openFile(path);
+    startLoad(path, LoadKind::Open);
 }
 
 QString MainWindow::saveModelState(const QString &path, bool world)
@@ -752,7 +997,7 @@ QString MainWindow::saveModelState(const QString &path, bool world)
 
 void MainWindow::saveModelStateDialog(bool world)
 {
-    const QString path = QFileDialog::getSaveFileName(
+    const QString path = fileNamePrompts().saveFileName(
         this, world ? "Save the model state (world)" : "Save the model state",
         QFileInfo(m_file).absolutePath() + "/ModelState.xml", "GaitSym models (*.xml)");
     if (path.isEmpty())
@@ -879,9 +1124,12 @@ void MainWindow::applyPreferences(const Preferences &preferences)
     m_viewport->style().cursorRadius = m_preferences.cursorRadius;
     m_viewport->setNudge(m_preferences.nudge);
     m_stride = m_preferences.stride;
-    if (m_worker)
+    if (m_worker) {
         QMetaObject::invokeMethod(m_worker, "setStride", Qt::QueuedConnection,
                                   Q_ARG(int, m_stride));
+        QMetaObject::invokeMethod(m_worker, "setPlotInterval", Qt::QueuedConnection,
+                                  Q_ARG(double, m_preferences.plotInterval));
+    }
     m_viewport->update();
 }
 

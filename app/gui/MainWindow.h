@@ -3,14 +3,18 @@
 // (SimulationWorker); this window only sends it requests and draws what it sends back.
 #pragma once
 
+#include "ModelDocument.h"
 #include "ModelEditor.h"
 #include "Preferences.h"
 #include "SimulationWorker.h"
 #include "Viewport.h"
 
-#include <QFileSystemWatcher>
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QThread>
+#include <QTimer>
+
+#include <optional>
 
 class QLabel;
 class QListWidget;
@@ -19,6 +23,8 @@ class QMenu;
 class QPlainTextEdit;
 class QAction;
 class QComboBox;
+class QLineEdit;
+class QVBoxLayout;
 
 namespace gaitsym::gui {
 
@@ -31,10 +37,14 @@ public:
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
 
-    // Opens a model file (read and built off the GUI thread). A failed open lists every
-    // diagnostic and keeps the previous model.
-    void openFile(const QString &path);
+    // Opens a model file (read and built off the GUI thread), asking first when the editor has
+    // unsaved changes (false: the user cancelled). A failed open lists every diagnostic and
+    // keeps the previous model.
+    bool openFile(const QString &path);
+    // The file of the model loaded now, and the file the editor shows (they differ after a
+    // diagnostic of another file is clicked).
     QString currentFile() const { return m_file; }
+    ModelDocument *document() const { return m_document; }
     QStringList recentFiles() const;
 
     // For tests and scripted use.
@@ -52,7 +62,8 @@ public:
     const Preferences &preferences() const { return m_preferences; }
 
     // A new model with one body per mesh file, a floor and GaitSym 2014's template GLOBAL
-    // values (behaviour notes 5.7), written to a temporary file and opened.
+    // values (behaviour notes 5.7), written to a temporary file and opened (after asking, when
+    // the editor has unsaved changes).
     void newFromGeometry(const QStringList &meshFiles);
     // Writes the model state; returns the error, or an empty string.
     QString saveModelState(const QString &path, bool world);
@@ -71,6 +82,9 @@ public:
     void applyPreferences(const Preferences &preferences);
     // Version, and the libraries' versions (Help ▸ About).
     QString aboutText() const;
+    // Every action with a shortcut, by menu, and the viewport's mouse and keys (Help ▸
+    // Keyboard Shortcuts).
+    QString shortcutsText() const;
     PlotDock *plotDock() const { return m_plot; }
     ViewControl *viewControl() const { return m_viewControl; }
 
@@ -83,11 +97,14 @@ public slots:
     void restartSimulation();
     // Simulated time keeps pace with the clock (on), or runs as fast as it can (off).
     void setRealTime(bool on);
+    // Re-reads the editor's file into the editor and the simulation, keeping the camera (after
+    // asking, when the editor has unsaved changes).
     void reload();
-    // Re-reads the edited text into the simulation, keeping the camera.
+    // Re-reads the edited text into the simulation, keeping the camera; the file is unchanged.
     void applyEditor();
     // Writes the edited text to the model file (temporary file, then renamed).
     bool saveEditor();
+    bool saveEditorAs();
     void setFollowBody(const QString &bodyId);
     void showFrontView();
     void showRightView();
@@ -109,6 +126,15 @@ protected:
     void closeEvent(QCloseEvent *event) override;
 
 private:
+    // What the load that the window waits for was asked for: its result is handled so.
+    enum class LoadKind { Open, Reload, Apply, Restart };
+    void startLoad(const QString &path, LoadKind kind);
+    void updateTitle();
+    void buildEditMenu();
+    void buildFindBar(QWidget *panel, QVBoxLayout *layout);
+    void findInEditor(bool backwards);
+    void chooseFollow(const QStringList &bodies, const QString &trackBody);
+    void updateFps();
     void buildMenus();
     void buildDocks();
     void onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &items);
@@ -118,7 +144,6 @@ private:
     void diagnosticActivated(QListWidgetItem *item);
     void addRecent(const QString &path);
     void updateRecentMenu();
-    void loadEditorFromDisk();
     void fileChangedOnDisk(const QString &path);
     void openDialog();
     void newFromGeometryDialog();
@@ -145,14 +170,23 @@ private:
     QWidget *m_banner = nullptr;
     QLabel *m_bannerText = nullptr;
     QLabel *m_readout = nullptr;
+    QLabel *m_fps = nullptr;
     QComboBox *m_follow = nullptr;
+    // The body the user chose to follow (empty: none), kept across Restart, Apply and Reload.
+    std::optional<QString> m_followChoice;
     QMenu *m_recentMenu = nullptr;
+    QMenu *m_editMenu = nullptr;
     QAction *m_runAction = nullptr;
-    QFileSystemWatcher m_watcher;
+    ModelDocument *m_document = nullptr;
+    QWidget *m_findBar = nullptr;
+    QLineEdit *m_findText = nullptr;
     QString m_file;
-    QString m_pendingFile;
-    bool m_keepCamera = false;
+    LoadKind m_pendingLoad = LoadKind::Restart;
     bool m_needsFraming = false;
+    // Frames per second: viewport frames counted over the last second while running.
+    QTimer m_fpsTimer;
+    QElapsedTimer m_fpsClock;
+    int m_fpsFrames = 0;
     ModelInfo m_info;
     RunStatus m_lastStatus;
     long long m_framesReceived = 0;

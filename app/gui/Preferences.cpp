@@ -6,11 +6,17 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
 
 namespace gaitsym::gui {
 
@@ -46,6 +52,8 @@ Preferences Preferences::load()
     p.imageWidth = s.value("ImageWidth", p.imageWidth).toInt();
     p.imageHeight = s.value("ImageHeight", p.imageHeight).toInt();
     p.moviePath = s.value("MoviePath", p.moviePath).toString();
+    p.bodyOpacity = std::clamp(s.value("BodyOpacity", p.bodyOpacity).toDouble(), 0.0, 1.0);
+    p.plotInterval = std::max(0.0, s.value("PlotInterval", p.plotInterval).toDouble());
     return p;
 }
 
@@ -71,12 +79,15 @@ void Preferences::save() const
     s.setValue("ImageWidth", imageWidth);
     s.setValue("ImageHeight", imageHeight);
     s.setValue("MoviePath", moviePath);
+    s.setValue("BodyOpacity", bodyOpacity);
+    s.setValue("PlotInterval", plotInterval);
 }
 
 void Preferences::applyTo(render::RenderStyle &style) const
 {
     style.background = toColour(background);
     style.body = toColour(body);
+    style.body.a = float(body.alphaF() * bodyOpacity);
     style.strap = toColour(strap);
     style.geom = toColour(geom);
     style.reporter = toColour(reporter);
@@ -166,6 +177,21 @@ void PreferencesDialog::fill()
         connect(s, &QSpinBox::valueChanged, this, [&value](int v) { value = v; });
         m_form->addRow(label, s);
     };
+    number("Plot sample interval (s)", p.plotInterval, 1000, 6);
+    // Translucent bodies show the muscles and joints inside them.
+    auto *opacity = new QSlider(Qt::Horizontal);
+    opacity->setObjectName("Bodyopacity");
+    opacity->setRange(0, 100);
+    opacity->setValue(int(std::lround(p.bodyOpacity * 100)));
+    auto *opacityValue = new QLabel(QString("%1%").arg(opacity->value()));
+    connect(opacity, &QSlider::valueChanged, this, [&p, opacityValue](int v) {
+        p.bodyOpacity = v / 100.0;
+        opacityValue->setText(QString("%1%").arg(v));
+    });
+    auto *opacityRow = new QHBoxLayout();
+    opacityRow->addWidget(opacity, 1);
+    opacityRow->addWidget(opacityValue);
+    m_form->addRow("Body opacity", opacityRow);
     integer("Steps between displayed frames", p.stride, 1, 1000000);
     integer("Image width", p.imageWidth, 16, 16384);
     integer("Image height", p.imageHeight, 16, 16384);

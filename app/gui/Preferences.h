@@ -28,6 +28,8 @@ struct Preferences {
     double recordFps = 30;         // frames per simulated second when recording
     int imageWidth = 1280, imageHeight = 720;
     QString moviePath = "Movie"; // MoviePath: under the model's folder unless absolute
+    double bodyOpacity = 1;      // BodyOpacity: 1 opaque; less shows what is inside bodies
+    double plotInterval = 1e-3;  // PlotInterval: simulated seconds between plotted samples
 
     static Preferences load();
     void save() const;

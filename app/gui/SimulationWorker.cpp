@@ -10,6 +10,8 @@
 #include <QFileInfo>
 #include <QSurfaceFormat>
 
+#include <cmath>
+
 namespace gaitsym::gui {
 
 QList<DiagnosticItem> toItems(const DiagnosticList &list)
@@ -121,6 +123,7 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
     m_endReason.clear();
     m_stepsToGo = 0;
     listQuantities();
+    resolvePlotQuantity();
 
     ModelInfo info;
     info.fileName = QString::fromStdString(m_description.fileName);
@@ -153,6 +156,8 @@ void SimulationWorker::run()
     if (!m_sim || m_ended)
         return;
     m_stepsToGo = 0;
+    m_realTimeClock.start();
+    m_realTimeStart = m_sim->time();
     m_timer->start();
     publish();
 }
@@ -193,6 +198,48 @@ void SimulationWorker::setStride(int stride)
 void SimulationWorker::setRealTime(bool realTime)
 {
     m_realTime = realTime;
+    m_realTimeClock.start();
+    m_realTimeStart = m_sim ? m_sim->time() : 0;
+}
+
+void SimulationWorker::setPlotQuantity(const QString &name, int generation)
+{
+    m_plotName = name;
+    m_plotGeneration = generation;
+    resolvePlotQuantity();
+}
+
+void SimulationWorker::setPlotInterval(double seconds)
+{
+    m_plotInterval = seconds;
+}
+
+void SimulationWorker::resolvePlotQuantity()
+{
+    m_plotIndex = -1;
+    for (size_t i = 0; i < m_quantities.size(); ++i)
+        if (m_quantities[i].name == m_plotName)
+            m_plotIndex = int(i);
+    m_plotPending.clear();
+    if (!m_sim)
+        return;
+    m_plotNextTime = m_sim->time();
+    samplePlot();
+}
+
+void SimulationWorker::samplePlot()
+{
+    // A sample when simulated time reaches the next multiple of the interval (half a step
+    // early, so that rounding does not skip one), or every step for intervals under a step.
+    if (m_plotIndex < 0)
+        return;
+    const double t = m_sim->time(), h = m_sim->stepSize();
+    const bool everyStep = !(m_plotInterval > h);
+    if (!everyStep && t + 0.5 * h < m_plotNextTime)
+        return;
+    m_plotPending.push_back(QPointF(t, m_quantities[size_t(m_plotIndex)].value()));
+    if (!everyStep)
+        m_plotNextTime = (std::floor((t + 0.5 * h) / m_plotInterval) + 1) * m_plotInterval;
 }
 void SimulationWorker::setTimeLimitOverride(double seconds)
 {
@@ -358,6 +405,7 @@ bool SimulationWorker::stepOnce()
         return false;
     }
     m_sim->step();
+    samplePlot();
     if (m_recording)
         recordIfDue();
     if (m_sim->testForCatastrophe()) {
@@ -386,12 +434,15 @@ void SimulationWorker::tick()
         if (m_stepsToGo == 0 || !more)
             m_timer->stop();
     } else if (m_realTime) {
-        // Simulated time keeps pace with the clock: one display frame's worth of steps.
-        const long long steps = std::max<long long>(1, (long long)(1.0 / 60 / m_sim->stepSize()));
-        for (long long i = 0; i < steps && more; ++i)
+        // Simulated time keeps pace with the wall clock since the run started: the steps that
+        // catch up with it (as many as fit in a display frame), then wait for the next frame.
+        const double due = m_realTimeStart + m_realTimeClock.elapsed() / 1000.0;
+        while (more && m_sim->time() + 0.5 * m_sim->stepSize() < due && wall.elapsed() < 16)
             more = stepOnce();
+        // Caught up: wait for the rest of a display frame; behind: go on at once.
+        const bool behind = m_sim->time() + 0.5 * m_sim->stepSize() < due;
         if (more)
-            m_timer->setInterval(16);
+            m_timer->setInterval(behind ? 0 : int(std::max<qint64>(1, 16 - wall.elapsed())));
     } else {
         m_timer->setInterval(0);
         while (more && wall.elapsed() < 16)
@@ -466,7 +517,10 @@ void SimulationWorker::publish()
         if (body)
             scene->trackBodyPosition = body->position();
     }
-    emit frame(std::shared_ptr<const scene::Scene>(std::move(scene)), status());
+    RunStatus s = status();
+    s.plotPoints.swap(m_plotPending);
+    s.plotGeneration = m_plotGeneration;
+    emit frame(std::shared_ptr<const scene::Scene>(std::move(scene)), s);
 }
 
 } // namespace gaitsym::gui

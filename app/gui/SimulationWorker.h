@@ -11,7 +11,9 @@
 #include "scene/SceneBuilder.h"
 #include "sim/Simulation.h"
 
+#include <QElapsedTimer>
 #include <QObject>
+#include <QPointF>
 #include <QStringList>
 #include <QTimer>
 
@@ -39,6 +41,10 @@ struct RunStatus {
     QString endReason;
     // The plottable quantities at this snapshot, in ModelInfo::quantities' order.
     QList<double> quantities;
+    // The plotted quantity's samples (simulated time, value) taken since the last snapshot,
+    // at the plot's simulated-time interval, and the plot request they answer.
+    QList<QPointF> plotPoints;
+    int plotGeneration = 0;
 };
 
 // What a successful load tells the window.
@@ -80,6 +86,11 @@ public slots:
     void setDumps(const QStringList &ids, const QString &folder);
     // The body the camera follows (empty: INTERFACE TrackBodyID).
     void setTrackBody(const QString &bodyId);
+    // The quantity the plot samples (by name; empty: none) every `interval` of simulated time
+    // (every step when the interval is shorter than a step). Samples travel with the snapshots,
+    // tagged with the generation, from the current state on.
+    void setPlotQuantity(const QString &name, int generation);
+    void setPlotInterval(double seconds);
     // Sends the current snapshot again.
     void refresh();
     // Writes the current state as a model file (relative or world form); returns the error,
@@ -153,6 +164,17 @@ private:
         std::function<double()> value;
     };
     std::vector<Quantity> m_quantities;
+    void samplePlot();
+    void resolvePlotQuantity();
+    QString m_plotName;
+    int m_plotIndex = -1; // in m_quantities
+    int m_plotGeneration = 0;
+    double m_plotInterval = 1e-3;
+    double m_plotNextTime = 0;
+    QList<QPointF> m_plotPending;
+    // Real time: the wall clock and the simulated time when the run (re)started.
+    QElapsedTimer m_realTimeClock;
+    double m_realTimeStart = 0;
 };
 
 QList<DiagnosticItem> toItems(const DiagnosticList &list);

@@ -1,6 +1,8 @@
 // Viewport: QOpenGLWidget around the renderer.
 #include "Viewport.h"
 
+#include "Bounds.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -78,14 +80,12 @@ render::Camera Viewport::drawnCamera() const
 
 void Viewport::frameScene()
 {
-    if (!m_scene || m_scene->bodies.empty())
+    if (!m_scene)
         return;
-    Eigen::AlignedBox3d box;
-    for (const auto &b : m_scene->bodies) {
-        const double r = b.mesh ? b.mesh->bounds.sizes().norm() / 2 : b.placeholderSize.norm() / 2;
-        box.extend(b.pose.position - Eigen::Vector3d::Constant(r));
-        box.extend(b.pose.position + Eigen::Vector3d::Constant(r));
-    }
+    // Where the drawn meshes, boxes and geoms are (a body's mesh need not be near its origin).
+    const Eigen::AlignedBox3d box = render::sceneBounds(*m_scene, m_style);
+    if (box.isEmpty())
+        return;
     m_camera.target = box.center();
     const double extent = std::max(box.sizes().maxCoeff(), 0.1);
     m_camera.distance = extent / 0.6 / (2 * std::tan(m_camera.fieldOfViewDegrees * M_PI / 360.0));
@@ -98,6 +98,20 @@ void Viewport::frameScene()
     update();
 }
 
+double Viewport::drawnCursorRadius(int heightInPixels) const
+{
+    // At least kMinCursorPixels on the screen at the cursor's depth, so that it can be seen
+    // however far the camera is.
+    if (!m_style.cursorPosition || heightInPixels <= 0)
+        return m_style.cursorRadius;
+    const render::Camera camera = drawnCamera();
+    const Eigen::Vector3d forward = (camera.target - camera.eye()).normalized();
+    const double depth = std::max((*m_style.cursorPosition - camera.eye()).dot(forward), 0.0);
+    const double metresPerPixel =
+        2 * depth * std::tan(camera.fieldOfViewDegrees * M_PI / 360.0) / heightInPixels;
+    return std::max(m_style.cursorRadius, kMinCursorPixels * devicePixelRatioF() * metresPerPixel);
+}
+
 void Viewport::paintGL()
 {
     const qreal ratio = devicePixelRatioF();
@@ -106,7 +120,9 @@ void Viewport::paintGL()
         return; // glError() says why; the window reports it
     static const scene::Scene empty;
     const scene::Scene &s = m_scene ? *m_scene : empty;
-    m_renderer.draw(s, m_camera.tracked(s), m_style, w, h);
+    render::RenderStyle style = m_style;
+    style.cursorRadius = drawnCursorRadius(h);
+    m_renderer.draw(s, m_camera.tracked(s), style, w, h);
     ++m_framesDrawn;
 }
 

@@ -36,8 +36,12 @@ public:
 
     // Y up for models that do not set GLOBAL YUp (the preference).
     void setPreferYUp(bool yUp) { m_preferYUp = yUp; }
-    // Aims the camera at the scene's bodies from the current direction.
+    // Aims the camera at the scene's drawn bodies and geoms from the current direction.
     void frameScene();
+    // The 3D cursor's radius as drawn: the CursorRadius preference, but never under
+    // kMinCursorPixels on a picture of this height (device pixels).
+    static constexpr double kMinCursorPixels = 8;
+    double drawnCursorRadius(int heightInPixels) const;
 
     // The 3D cursor (world coordinates), when placed, and the ID of the body last picked.
     std::optional<Eigen::Vector3d> cursorPosition() const { return m_style.cursorPosition; }

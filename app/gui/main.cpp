@@ -5,31 +5,68 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QSurfaceFormat>
 #include <QTimer>
 
 #include <cstdio>
 
-int main(int argc, char **argv)
+namespace {
+
+struct Options {
+    QCommandLineOption runSteps{"run-steps", "run N steps after opening", "N"};
+    QCommandLineOption screenshot{"screenshot", "after the steps, save the window as PNG", "FILE"};
+    QCommandLineOption quit{"quit", "quit when the steps and the screenshot are done"};
+};
+
+void describe(QCommandLineParser &parser, const Options &options)
 {
-    gaitsym::gui::setDefaultSurfaceFormat();
-
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName("GaitSym");
-    QApplication::setApplicationName("gaitsym-gui");
-    QApplication::setApplicationVersion(GAITSYM_VERSION);
-    gaitsym::gui::registerMetaTypes();
-
-    QCommandLineParser parser;
     parser.setApplicationDescription("GaitSym: build, run and watch gait models");
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument("file", "the model to open (default: the bundled example)");
-    QCommandLineOption runSteps("run-steps", "run N steps after opening", "N");
-    QCommandLineOption screenshot("screenshot", "after the steps, save the window as PNG", "FILE");
-    QCommandLineOption quit("quit", "quit when the steps and the screenshot are done");
-    parser.addOptions({runSteps, screenshot, quit});
+    parser.addOptions({options.runSteps, options.screenshot, options.quit});
+}
+
+void nameTheApplication()
+{
+    QCoreApplication::setOrganizationName("GaitSym");
+    QCoreApplication::setApplicationName("gaitsym-gui");
+    QCoreApplication::setApplicationVersion(GAITSYM_VERSION);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    // --help and --version need no display: they are answered before the window system is
+    // opened (QCommandLineParser prints them and exits).
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray arg(argv[i]);
+        if (arg == "-h" || arg == "--help" || arg == "-?" || arg == "--help-all" || arg == "-v" ||
+            arg == "--version") {
+            QCoreApplication core(argc, argv);
+            nameTheApplication();
+            QCommandLineParser parser;
+            Options options;
+            describe(parser, options);
+            parser.process(core);
+            return 0;
+        }
+    }
+
+    gaitsym::gui::setDefaultSurfaceFormat();
+
+    QApplication app(argc, argv);
+    nameTheApplication();
+    gaitsym::gui::registerMetaTypes();
+
+    QCommandLineParser parser;
+    Options options;
+    describe(parser, options);
     parser.process(app);
+    const QCommandLineOption &runSteps = options.runSteps, &screenshot = options.screenshot,
+                             &quit = options.quit;
 
     QString file = parser.positionalArguments().value(0);
     if (file.isEmpty())

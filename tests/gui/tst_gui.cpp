@@ -2,6 +2,7 @@
 // restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
 // body, the viewport's picture against the offscreen renderer's, the 3D cursor and the live
 // plot.
+#include "GuiTestSupport.h"
 #include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MovieWriter.h"
@@ -13,14 +14,14 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineSeries>
 #include <QListWidget>
-#include <QMessageBox>
 #include <QMenu>
-#include <QDockWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
@@ -37,6 +38,7 @@
 
 using namespace gaitsym;
 using namespace gaitsym::gui;
+using namespace gaitsym::gui::test;
 
 namespace {
 
@@ -145,7 +147,7 @@ private slots:
     void runThousandSteps()
     {
         MainWindow &w = *m_window;
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
         w.stepSimulation(1000);
         QVERIFY(waitForSteps(w, 1000));
@@ -159,12 +161,12 @@ private slots:
         // From the start, and paused as soon as it runs: a fast machine running flat out
         // would otherwise reach the hopper's 3 s time limit before the pause arrives.
         MainWindow &w = *m_window;
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
-        w.runSimulation();
-        QVERIFY(QTest::qWaitFor(
-            [&] { return w.lastStatus().running && w.lastStatus().steps > 0; }, 10000));
-        w.pauseSimulation();
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().running && w.lastStatus().steps > 0; },
+                                10000));
+        QVERIFY(trigger(w, "Pause"));
         QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 10000));
         QVERIFY2(!w.lastStatus().ended, qPrintable(w.lastStatus().endReason));
         const long long before = w.lastStatus().steps;
@@ -179,7 +181,7 @@ private slots:
     {
         MainWindow &w = *m_window;
         QVERIFY(w.lastStatus().steps > 0);
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().steps == 0; }, 10000));
         QCOMPARE(w.lastStatus().time, 0.0);
     }
@@ -271,7 +273,7 @@ private slots:
         text.replace("TimeLimit=\"3\"", "TimeLimit=\"0.5\"");
         w.editor()->setPlainText(text);
         const int loads = w.loadsCompleted();
-        w.applyEditor();
+        QVERIFY(trigger(w, "Apply"));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
         QCOMPARE(w.modelInfo().timeLimit, 0.5);
         QCOMPARE(w.viewport()->camera().azimuthDegrees, 33.0);
@@ -284,7 +286,7 @@ private slots:
         lines[line].replace("IntegrationStepSize=\"1e-4\"", "IntegrationStepSize=\"1e-4x\"");
         w.editor()->setPlainText(lines.join('\n'));
         const int fails = w.loadsFailed();
-        w.applyEditor();
+        QVERIFY(trigger(w, "Apply"));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsFailed() > fails; }, 20000));
         QListWidgetItem *error = nullptr;
         for (int i = 0; i < w.statusList()->count(); ++i)
@@ -309,7 +311,7 @@ private slots:
         const QString path = copyOf(dir, kExample, "watched.xml");
         QVERIFY(openAndWait(w, path));
         w.editor()->setPlainText(w.editor()->toPlainText() + "<!-- saved -->\n");
-        QVERIFY(w.saveEditor());
+        QVERIFY(trigger(w, "Save"));
         QFile saved(path);
         QVERIFY(saved.open(QIODevice::ReadOnly));
         QVERIFY(saved.readAll().endsWith("<!-- saved -->\n"));
@@ -349,29 +351,11 @@ private slots:
         w.viewport()->camera().azimuthDegrees = 47;
         w.viewport()->camera().distance = 3.25;
         const int loads = w.loadsCompleted();
-        w.reload();
+        QVERIFY(trigger(w, "Reload"));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
         QTest::qWait(100);
         QCOMPARE(w.viewport()->camera().azimuthDegrees, 47.0);
         QCOMPARE(w.viewport()->camera().distance, 3.25);
-    }
-
-    // Save Default View keeps the camera; Load Default View brings it back.
-    void defaultView()
-    {
-        MainWindow &w = *m_window;
-        render::Camera &c = w.viewport()->camera();
-        c.azimuthDegrees = 21;
-        c.distance = 4.5;
-        c.target = {0.5, 0.25, 0.75};
-        w.saveDefaultView();
-        c.azimuthDegrees = 80;
-        c.distance = 9;
-        c.target = {0, 0, 0};
-        w.loadDefaultView();
-        QCOMPARE(c.azimuthDegrees, 21.0);
-        QCOMPARE(c.distance, 4.5);
-        QVERIFY((c.target - Eigen::Vector3d(0.5, 0.25, 0.75)).norm() < 1e-12);
     }
 
     // Front, right and top put the eye on +X, −Y and +Z of the target.
@@ -379,16 +363,16 @@ private slots:
     {
         MainWindow &w = *m_window;
         render::Camera &c = w.viewport()->camera();
-        w.showFrontView();
+        QVERIFY(trigger(w, "Front"));
         Eigen::Vector3d d = (c.eye() - c.target).normalized();
         QVERIFY((d - Eigen::Vector3d::UnitX()).norm() < 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
         d = (c.eye() - c.target).normalized();
         QVERIFY((d + Eigen::Vector3d::UnitY()).norm() < 1e-9);
-        w.showTopView();
+        QVERIFY(trigger(w, "Top"));
         d = (c.eye() - c.target).normalized();
         QVERIFY((d - Eigen::Vector3d::UnitZ()).norm() < 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
     }
 
     // The View dock's discs (GaitSym 2014's ViewControlWidget): a click snaps to the nearest
@@ -407,7 +391,7 @@ private slots:
         };
         // The side disc's centre is the side view (eye on −Y), its right edge the front view
         // (eye on +X); the top disc's centre is the top view.
-        w.showFrontView();
+        QVERIFY(trigger(w, "Front"));
         click({0, -1, 0});
         QVERIFY((eyeDirection() - Eigen::Vector3d(0, -1, 0)).norm() < 1e-9);
         click({0.999, -0.04, 0});
@@ -428,11 +412,11 @@ private slots:
         // A click marks the preset it chose; the menu's views move the mark too.
         QVERIFY(std::abs(std::asin(vc->currentDirection().z()) * 180 / std::numbers::pi - 22.5) <
                 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
         QVERIFY((vc->currentDirection() - Eigen::Vector3d(0, -1, 0)).norm() < 1e-9);
-        w.showTopView();
+        QVERIFY(trigger(w, "Top"));
         QVERIFY((vc->currentDirection() - Eigen::Vector3d(0, 0, 1)).norm() < 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
     }
 
     // Every dock closed by its button comes back from View ▸ Panels (the layout is kept
@@ -465,28 +449,6 @@ private slots:
         }
     }
 
-    // Following a body: the drawn camera's target X is the body's X.
-    void followABody()
-    {
-        MainWindow &w = *m_window;
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        w.setFollowBody("LeftShank");
-        w.stepSimulation(2000);
-        QVERIFY(waitForSteps(w, 2000));
-        QTest::qWait(100);
-        const auto scene = w.viewport()->currentScene();
-        QVERIFY(scene && scene->trackBodyPosition);
-        const scene::Body *shank = nullptr;
-        for (const auto &b : scene->bodies)
-            if (b.id == "LeftShank")
-                shank = &b;
-        QVERIFY(shank);
-        QVERIFY(std::abs(w.viewport()->drawnCamera().target.x() - shank->pose.position.x()) <
-                1e-12);
-        w.setFollowBody("Pelvis");
-    }
-
     // Two mesh files make a model with two bodies that runs.
     void newFromGeometry()
     {
@@ -499,7 +461,12 @@ private slots:
                 "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
         }
         const int loads = w.loadsCompleted();
-        w.newFromGeometry({dir.filePath("left.obj"), dir.filePath("right.obj")});
+        const QStringList meshes{dir.filePath("left.obj"), dir.filePath("right.obj")};
+        const FileNamePrompts real = fileNamePrompts();
+        fileNamePrompts().openFileNames = [meshes](QWidget *, const QString &, const QString &,
+                                                   const QString &) { return meshes; };
+        QVERIFY(trigger(w, "New from Geometry…"));
+        fileNamePrompts() = real;
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
         QCOMPARE(w.modelInfo().bodies, QStringList({"Body0", "Body1"}));
         QVERIFY(w.viewport()->currentScene()->bodies.at(0).mesh);
@@ -527,32 +494,6 @@ private slots:
         Preferences().save(); // the defaults again for the other tests
     }
 
-    // The output selection writes the chosen elements' dump files.
-    void outputSelectionWritesDumps()
-    {
-        MainWindow &w = *m_window;
-        QTemporaryDir dir;
-        QVERIFY(w.modelInfo().dumpable.contains("Pelvis"));
-        QVERIFY(w.modelInfo().dumpable.contains("LeftKneeExtensor"));
-        const int loads = w.loadsCompleted();
-        w.setDumps({"Pelvis", "LeftKneeExtensor"}, dir.path());
-        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
-        w.stepSimulation(100);
-        QVERIFY(waitForSteps(w, 100));
-        const int again = w.loadsCompleted();
-        w.setDumps({}, QString()); // restarts: the files are complete
-        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > again; }, 20000));
-        for (const char *name :
-             {"Pelvis.dump", "LeftKneeExtensor.dump", "LeftKneeExtensorStrap.dump"}) {
-            QFile f(dir.filePath(name));
-            QVERIFY2(f.open(QIODevice::ReadOnly), name);
-            const QList<QByteArray> lines = f.readAll().split('\n');
-            QVERIFY2(lines.first().startsWith("Time"), name);
-            QVERIFY2(lines.size() >= 100, name);
-        }
-        QVERIFY(!QFile::exists(dir.filePath("Pelvis.dump.tmp")));
-    }
-
     // Record frames: one PNG every 1/fps of simulated time, at the preferences' size.
     void recordFramesWritesTheExpectedNumber()
     {
@@ -562,7 +503,7 @@ private slots:
         p.imageHeight = 120;
         p.recordFps = 30;
         w.applyPreferences(p);
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
         QTemporaryDir dir;
         w.startRecording(dir.filePath("frames"));
@@ -595,7 +536,7 @@ private slots:
         p.imageWidth = 160;
         p.imageHeight = 120;
         w.applyPreferences(p);
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
         QVERIFY(w.startMovie(path));
         w.stepSimulation(1000);
@@ -671,8 +612,8 @@ private slots:
         const QImage drawn = offscreen->render(*v->currentScene(), v->drawnCamera(), v->style(),
                                                onScreen.width(), onScreen.height(), &error);
         QVERIFY2(!drawn.isNull(), error.c_str());
-        const long long differing = test::differingPixels(onScreen, drawn);
-        QVERIFY2(differing <= test::allowedDifferingPixels(onScreen),
+        const long long differing = gaitsym::test::differingPixels(onScreen, drawn);
+        QVERIFY2(differing <= gaitsym::test::allowedDifferingPixels(onScreen),
                  qPrintable(QString("%1 of %2 pixels differ")
                                 .arg(differing)
                                 .arg(onScreen.width() * onScreen.height())));
@@ -825,64 +766,9 @@ private slots:
         QCOMPARE(box->itemText(0), QString("(none)"));
         QCOMPARE(w.lastStatus().quantities.size(), q.size());
     }
-
-    // Pelvis Z chosen, then stepping: one point per snapshot received, the last one at the
-    // last status's time with the Pelvis's Z in the last scene; the axes hold every point.
-    // Another quantity, or a restart, clears the plot.
-    void plotGetsAPointPerSnapshot()
-    {
-        MainWindow &w = *m_window;
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        QTest::qWait(100);
-        PlotDock *plot = w.plotDock();
-        QComboBox *box = plot->quantityBox();
-        box->setCurrentIndex(box->findText("Pelvis Z (m)"));
-        QCOMPARE(box->currentText(), QString("Pelvis Z (m)"));
-        QCOMPARE(plot->series()->count(), 0);
-        const long long frames = w.framesReceived();
-        for (int i = 1; i <= 4; ++i) {
-            w.stepSimulation(250);
-            QVERIFY(waitForSteps(w, 250 * i));
-        }
-        QTest::qWait(100);
-        const long long received = w.framesReceived() - frames;
-        QVERIFY(received >= 4);
-        QCOMPARE(qsizetype(plot->series()->count()), qsizetype(received));
-        const QPointF last = plot->series()->at(plot->series()->count() - 1);
-        QCOMPARE(last.x(), w.lastStatus().time);
-        const auto scene = w.viewport()->currentScene();
-        const scene::Body *pelvis = nullptr;
-        for (const auto &b : scene->bodies)
-            if (b.id == "Pelvis")
-                pelvis = &b;
-        QVERIFY(pelvis);
-        QCOMPARE(last.y(), pelvis->pose.position.z());
-        for (const QPointF &p : plot->series()->points()) {
-            QVERIFY(p.x() >= plot->timeAxis()->min() && p.x() <= plot->timeAxis()->max());
-            QVERIFY(p.y() >= plot->valueAxis()->min() && p.y() <= plot->valueAxis()->max());
-        }
-        QVERIFY(plot->timeAxis()->max() == w.lastStatus().time);
-
-        // Fitness: cleared, then a point per snapshot again, the last the status's fitness.
-        box->setCurrentIndex(box->findText("Fitness"));
-        QCOMPARE(plot->series()->count(), 0);
-        const long long before = w.framesReceived();
-        w.stepSimulation(100);
-        QVERIFY(waitForSteps(w, 1100));
-        QTest::qWait(100);
-        QCOMPARE(qsizetype(plot->series()->count()), qsizetype(w.framesReceived() - before));
-        QCOMPARE(plot->series()->at(plot->series()->count() - 1).y(), w.lastStatus().fitness);
-
-        // A restart starts the plot again from the snapshot at t = 0, keeping the choice.
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        QTest::qWait(100);
-        QCOMPARE(box->currentText(), QString("Fitness"));
-        QCOMPARE(plot->series()->count(), 1);
-        QCOMPARE(plot->series()->at(0).x(), 0.0);
-    }
 };
+
+int runWindowTests(int argc, char **argv); // tst_window.cpp
 
 int main(int argc, char **argv)
 {
@@ -895,8 +781,10 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName("GaitSymTest");
     QApplication::setApplicationName("tst_gui");
     registerMetaTypes();
+    installModalWatchdog();
     TestGui test;
-    return QTest::qExec(&test, argc, argv);
+    const int gui = QTest::qExec(&test, argc, argv);
+    return runWindowTests(argc, argv) | gui;
 }
 
 #include "tst_gui.moc"

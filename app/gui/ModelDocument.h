@@ -1,0 +1,72 @@
+// ModelDocument: the model file that the editor shows. It knows the file's path, whether the
+// editor's text has unsaved changes, and what the file held when it was last read or written,
+// so that Save never writes over a newer file unseen. Every path that replaces the editor's
+// text asks it first (Save, Discard or Cancel). Saving goes through QSaveFile.
+#pragma once
+
+#include <QByteArray>
+#include <QFileSystemWatcher>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+
+class QPlainTextEdit;
+class QWidget;
+
+namespace gaitsym::gui {
+
+// The file-name questions of the window (QFileDialog's by default). Tests replace them with
+// answers of their own; the questions about unsaved text stay real dialogs.
+struct FileNamePrompts {
+    using Single = std::function<QString(QWidget *parent, const QString &caption,
+                                         const QString &folder, const QString &filter)>;
+    using Multiple = std::function<QStringList(QWidget *parent, const QString &caption,
+                                               const QString &folder, const QString &filter)>;
+    Single openFileName;
+    Multiple openFileNames;
+    Single saveFileName;
+};
+FileNamePrompts &fileNamePrompts();
+
+class ModelDocument : public QObject {
+    Q_OBJECT
+public:
+    ModelDocument(QPlainTextEdit *editor, QWidget *dialogParent);
+
+    const QString &path() const { return m_path; }
+    bool isModified() const;
+    // The file's text into the editor, which then has no unsaved changes; the file is watched.
+    // False (and the editor untouched) when it cannot be read.
+    bool load(const QString &path);
+    // Before the editor's text is replaced (`action` says by what, "Open other.xml"): with
+    // unsaved changes, asks Save, Discard or Cancel. True when the caller may go on.
+    bool maybeReplace(const QString &action);
+    // Writes the editor's text to the file. When the file has changed since it was read or
+    // written, asks first whether to overwrite it.
+    bool save();
+    // Asks for a file name (starting beside the current file) and writes the text there; the
+    // document is that file from then on.
+    bool saveAs();
+    // The file's bytes differ from what was last read or written.
+    bool changedOnDisk() const;
+
+signals:
+    void pathChanged(const QString &path);
+    // Another program changed the watched file.
+    void fileChanged(const QString &path);
+    void saved(const QString &path);
+
+private:
+    bool write(const QString &path);
+    void watch(const QString &path);
+
+    QPlainTextEdit *m_editor;
+    QWidget *m_parent;
+    QString m_path;
+    QByteArray m_diskBytes; // the file as last read or written
+    QFileSystemWatcher m_watcher;
+};
+
+} // namespace gaitsym::gui

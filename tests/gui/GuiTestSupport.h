@@ -1,0 +1,147 @@
+// Helpers for the GUI tests: features are reached as a user reaches them, through the window's
+// menu actions found by their visible text, and modal questions are answered by clicking
+// their buttons.
+#pragma once
+
+#include "MainWindow.h"
+
+#include <QAbstractButton>
+#include <QApplication>
+#include <QDialog>
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QTest>
+#include <QTimer>
+
+#include <functional>
+#include <memory>
+
+namespace gaitsym::gui::test {
+
+// The action of the window's menus (submenus included) whose text, without '&', is `text`.
+inline QAction *findAction(const QMainWindow &window, const QString &text)
+{
+    QList<QAction *> actions;
+    for (QAction *top : window.menuBar()->actions())
+        if (top->menu())
+            actions += top->menu()->actions();
+    for (qsizetype i = 0; i < actions.size(); ++i) {
+        QAction *a = actions[i];
+        if (QString(a->text()).remove('&') == text)
+            return a;
+        if (a->menu())
+            actions += a->menu()->actions();
+    }
+    return nullptr;
+}
+
+// Finds the action and triggers it as a click on the menu item does; false when there is none
+// or it is disabled.
+inline bool trigger(const QMainWindow &window, const QString &text)
+{
+    QAction *a = findAction(window, text);
+    if (!a || !a->isEnabled())
+        return false;
+    a->trigger();
+    return true;
+}
+
+// When the next modal dialog opens (within 20 s), `answer` gets it; it must close it. Set up
+// before the action that opens the dialog. The returned flag says whether one was answered.
+inline std::shared_ptr<bool> whenModal(std::function<void(QWidget *)> answer)
+{
+    auto answered = std::make_shared<bool>(false);
+    auto *timer = new QTimer(qApp);
+    auto tries = std::make_shared<int>(0);
+    timer->setInterval(20);
+    QObject::connect(timer, &QTimer::timeout, qApp, [timer, answer, answered, tries] {
+        if (QWidget *modal = QApplication::activeModalWidget()) {
+            timer->stop();
+            timer->deleteLater();
+            *answered = true;
+            answer(modal);
+        } else if (++*tries > 1000) {
+            timer->stop();
+            timer->deleteLater();
+        }
+    });
+    timer->start();
+    return answered;
+}
+
+// Answers the next question box by clicking one of its buttons; `text` gets the question.
+inline std::shared_ptr<bool> answerQuestion(QMessageBox::StandardButton button,
+                                            QString *text = nullptr)
+{
+    return whenModal([button, text](QWidget *modal) {
+        auto *box = qobject_cast<QMessageBox *>(modal);
+        if (!box) {
+            modal->close();
+            return;
+        }
+        if (text)
+            *text = box->text() + "\n" + box->informativeText();
+        if (QAbstractButton *b = box->button(button))
+            QTest::mouseClick(b, Qt::LeftButton);
+        else
+            box->reject();
+    });
+}
+
+// The window's loads (opens, reloads, applies, restarts) that ended, either way.
+inline int loadsEnded(const MainWindow &w)
+{
+    return w.loadsCompleted() + w.loadsFailed();
+}
+
+} // namespace gaitsym::gui::test
+
+namespace gaitsym::gui::test {
+
+// A copy of a file, writable, in the folder.
+inline QString copyOf(const QString &folder, const QString &source, const QString &name)
+{
+    const QString path = folder + "/" + name;
+    QFile::remove(path);
+    QFile::copy(source, path);
+    QFile(path).setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    return path;
+}
+
+inline QByteArray readFile(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+inline bool writeFile(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
+}
+
+// A dialog that no test answers would stop the run: after 30 s one is rejected, with a
+// warning that fails nothing by itself (the waiting test then fails on what it expected).
+inline void installModalWatchdog()
+{
+    auto *timer = new QTimer(qApp);
+    auto seen = std::make_shared<int>(0);
+    timer->setInterval(1000);
+    QObject::connect(timer, &QTimer::timeout, qApp, [seen] {
+        QWidget *modal = QApplication::activeModalWidget();
+        *seen = modal ? *seen + 1 : 0;
+        if (modal && *seen > 30) {
+            qWarning("an unanswered dialog (%s) was closed", qPrintable(modal->windowTitle()));
+            if (auto *dialog = qobject_cast<QDialog *>(modal))
+                dialog->reject();
+            else
+                modal->close();
+            *seen = 0;
+        }
+    });
+    timer->start();
+}
+
+} // namespace gaitsym::gui::test
