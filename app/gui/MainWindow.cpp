@@ -1,12 +1,12 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "EditorPanel.h"
 #include "ModelEditor.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
 #include "PlotDock.h"
 #include "ViewControl.h"
-#include "XmlHighlighter.h"
 
 #include <assimp/version.h>
 
@@ -18,9 +18,7 @@
 #include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
-#include <QFileDialog>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QLabel>
@@ -33,7 +31,6 @@
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
-#include <QShortcut>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTextBlock>
@@ -172,86 +169,17 @@ void MainWindow::buildDocks()
 
     auto *editorDock = new QDockWidget("Model file", this);
     editorDock->setObjectName("EditorDock");
-    auto *panel = new QWidget(editorDock);
-    auto *v = new QVBoxLayout(panel);
-    v->setContentsMargins(2, 2, 2, 2);
-    m_editor = new ModelEditor(panel);
-    m_editor->setLineWrapMode(QSettings().value("EditorWrapLines", true).toBool()
-                                  ? QPlainTextEdit::WidgetWidth
-                                  : QPlainTextEdit::NoWrap);
-    m_editor->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-    new XmlHighlighter(m_editor->document());
-    buildFindBar(panel, v);
-    auto *buttons = new QHBoxLayout();
-    auto *apply = new QPushButton("Apply", panel);
-    apply->setToolTip("Load the edited text into the simulation, keeping the camera (the file "
-                      "is not changed)");
-    auto *save = new QPushButton("Save", panel);
-    auto *saveAs = new QPushButton("Save As…", panel);
-    buttons->addWidget(apply);
-    buttons->addWidget(save);
-    buttons->addWidget(saveAs);
-    buttons->addStretch(1);
-    v->addWidget(m_editor, 1);
-    v->addLayout(buttons);
-    editorDock->setWidget(panel);
+    m_editorPanel = new EditorPanel(editorDock);
+    m_editor = m_editorPanel->editor();
+    editorDock->setWidget(m_editorPanel);
     addDockWidget(Qt::RightDockWidgetArea, editorDock);
     resizeDocks({statusDock}, {150}, Qt::Vertical);
     resizeDocks({editorDock}, {380}, Qt::Horizontal);
-    connect(apply, &QPushButton::clicked, this, &MainWindow::applyEditor);
-    connect(save, &QPushButton::clicked, this, &MainWindow::saveEditor);
-    connect(saveAs, &QPushButton::clicked, this, &MainWindow::saveEditorAs);
-}
-
-void MainWindow::buildFindBar(QWidget *panel, QVBoxLayout *layout)
-{
-    // Edit ▸ Find shows it; Return finds the next match, Shift+Return the previous, Escape
-    // hides it. The search wraps round the end of the text.
-    m_findBar = new QWidget(panel);
-    auto *h = new QHBoxLayout(m_findBar);
-    h->setContentsMargins(0, 0, 0, 0);
-    m_findText = new QLineEdit(m_findBar);
-    m_findText->setObjectName("FindText");
-    m_findText->setPlaceholderText("Find in the model file");
-    m_findText->setClearButtonEnabled(true);
-    auto *next = new QPushButton("Next", m_findBar);
-    auto *previous = new QPushButton("Previous", m_findBar);
-    auto *close = new QPushButton("Close", m_findBar);
-    h->addWidget(m_findText, 1);
-    h->addWidget(next);
-    h->addWidget(previous);
-    h->addWidget(close);
-    layout->addWidget(m_findBar);
-    m_findBar->hide();
-    connect(m_findText, &QLineEdit::returnPressed, this,
-            [this] { findInEditor(QGuiApplication::keyboardModifiers() & Qt::ShiftModifier); });
-    connect(next, &QPushButton::clicked, this, [this] { findInEditor(false); });
-    connect(previous, &QPushButton::clicked, this, [this] { findInEditor(true); });
-    connect(close, &QPushButton::clicked, m_findBar, &QWidget::hide);
-    auto *escape = new QShortcut(QKeySequence(Qt::Key_Escape), m_findBar, m_findBar, &QWidget::hide,
-                                 Qt::WidgetWithChildrenShortcut);
-    (void)escape;
-}
-
-void MainWindow::findInEditor(bool backwards)
-{
-    const QString text = m_findText->text();
-    if (text.isEmpty())
-        return;
-    const QTextDocument::FindFlags flags =
-        backwards ? QTextDocument::FindBackward : QTextDocument::FindFlags();
-    if (m_editor->find(text, flags))
-        return;
-    // Round the end (or the start) and once more.
-    QTextCursor wrapped(m_editor->document());
-    wrapped.movePosition(backwards ? QTextCursor::End : QTextCursor::Start);
-    const QTextCursor found = m_editor->document()->find(text, wrapped, flags);
-    if (found.isNull()) {
-        statusBar()->showMessage("Not found: " + text, 3000);
-        return;
-    }
-    m_editor->setTextCursor(found);
-    statusBar()->showMessage("Found " + text + " from the " + (backwards ? "end" : "start"), 3000);
+    connect(m_editorPanel, &EditorPanel::applyClicked, this, &MainWindow::applyEditor);
+    connect(m_editorPanel, &EditorPanel::saveClicked, this, &MainWindow::saveEditor);
+    connect(m_editorPanel, &EditorPanel::saveAsClicked, this, &MainWindow::saveEditorAs);
+    connect(m_editorPanel, &EditorPanel::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 3000); });
 }
 
 void MainWindow::buildEditMenu()
@@ -267,23 +195,16 @@ void MainWindow::buildEditMenu()
     connect(m_editor, &QPlainTextEdit::redoAvailable, redo, &QAction::setEnabled);
     edit->addSeparator();
     connect(addWithKeys(edit, "&Find…", standardKeys(QKeySequence::Find, "Ctrl+F")),
-            &QAction::triggered, this, [this] {
-                m_findBar->show();
-                m_findText->setFocus();
-                m_findText->selectAll();
-            });
+            &QAction::triggered, m_editorPanel, &EditorPanel::showFindBar);
     connect(addWithKeys(edit, "Find &Next", standardKeys(QKeySequence::FindNext, "F3")),
-            &QAction::triggered, this, [this] { findInEditor(false); });
+            &QAction::triggered, this, [this] { m_editorPanel->find(false); });
     connect(
         addWithKeys(edit, "Find &Previous", standardKeys(QKeySequence::FindPrevious, "Shift+F3")),
-        &QAction::triggered, this, [this] { findInEditor(true); });
+        &QAction::triggered, this, [this] { m_editorPanel->find(true); });
     QAction *wrap = edit->addAction("&Wrap Lines");
     wrap->setCheckable(true);
-    wrap->setChecked(m_editor->lineWrapMode() != QPlainTextEdit::NoWrap);
-    connect(wrap, &QAction::toggled, this, [this](bool on) {
-        m_editor->setLineWrapMode(on ? QPlainTextEdit::WidgetWidth : QPlainTextEdit::NoWrap);
-        QSettings().setValue("EditorWrapLines", on);
-    });
+    wrap->setChecked(m_editorPanel->wrapsLines());
+    connect(wrap, &QAction::toggled, m_editorPanel, &EditorPanel::setWrapLines);
     edit->addSeparator();
     edit->addAction("&Apply", QKeySequence("Ctrl+Return"), this, &MainWindow::applyEditor);
 }

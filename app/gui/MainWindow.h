@@ -23,11 +23,10 @@ class QMenu;
 class QPlainTextEdit;
 class QAction;
 class QComboBox;
-class QLineEdit;
-class QVBoxLayout;
 
 namespace gaitsym::gui {
 
+class EditorPanel;
 class PlotDock;
 class ViewControl;
 
@@ -131,8 +130,6 @@ private:
     void startLoad(const QString &path, LoadKind kind);
     void updateTitle();
     void buildEditMenu();
-    void buildFindBar(QWidget *panel, QVBoxLayout *layout);
-    void findInEditor(bool backwards);
     void chooseFollow(const QStringList &bodies, const QString &trackBody);
     void updateFps();
     void buildMenus();
@@ -178,8 +175,7 @@ private:
     QMenu *m_editMenu = nullptr;
     QAction *m_runAction = nullptr;
     ModelDocument *m_document = nullptr;
-    QWidget *m_findBar = nullptr;
-    QLineEdit *m_findText = nullptr;
+    EditorPanel *m_editorPanel = nullptr;
     QString m_file;
     LoadKind m_pendingLoad = LoadKind::Restart;
     bool m_needsFraming = false;
