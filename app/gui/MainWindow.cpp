@@ -446,11 +446,21 @@ bool MainWindow::openFile(const QString &path)
 
 void MainWindow::startLoad(const QString &path, LoadKind kind)
 {
-    m_pendingLoad = kind;
+    m_pendingLoads.push_back(kind);
     statusBar()->showMessage("Loading " + path + "…");
     QMetaObject::invokeMethod(m_worker, "load", Qt::QueuedConnection,
                               Q_ARG(QString, QFileInfo(path).absoluteFilePath()),
                               Q_ARG(QString, m_preferences.graphicsPath));
+}
+
+MainWindow::LoadKind MainWindow::takePendingLoad()
+{
+    // The simulation thread answers the requests in the order they were sent.
+    if (m_pendingLoads.empty())
+        return LoadKind::Restart;
+    const LoadKind kind = m_pendingLoads.front();
+    m_pendingLoads.pop_front();
+    return kind;
 }
 
 void MainWindow::updateTitle()
@@ -481,7 +491,7 @@ void MainWindow::applyEditor()
     const QString path = m_document->path();
     if (path.isEmpty())
         return;
-    m_pendingLoad = LoadKind::Apply;
+    m_pendingLoads.push_back(LoadKind::Apply);
     QMetaObject::invokeMethod(m_worker, "loadText", Qt::QueuedConnection,
                               Q_ARG(QString, m_editor->toPlainText()), Q_ARG(QString, path),
                               Q_ARG(QString, m_preferences.graphicsPath));
@@ -532,7 +542,10 @@ void MainWindow::stepFrame()
 
 void MainWindow::restartSimulation()
 {
-    m_pendingLoad = LoadKind::Restart;
+    // The simulation thread rebuilds only a model it has (one load has succeeded).
+    if (m_loadsCompleted == 0)
+        return;
+    m_pendingLoads.push_back(LoadKind::Restart);
     QMetaObject::invokeMethod(m_worker, "restart", Qt::QueuedConnection);
 }
 
@@ -581,8 +594,7 @@ void MainWindow::showViewFrom(const Eigen::Vector3d &direction)
 
 void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &items)
 {
-    const LoadKind kind = m_pendingLoad;
-    m_pendingLoad = LoadKind::Restart; // what the worker sends unasked: a restart's rebuild
+    const LoadKind kind = takePendingLoad();
     const QString file = QFileInfo(info.fileName).absoluteFilePath();
     const bool sameFile = file == m_file;
     m_file = file;
@@ -644,8 +656,7 @@ void MainWindow::chooseFollow(const QStringList &bodies, const QString &trackBod
 
 void MainWindow::onLoadFailed(const QString &file, const QList<DiagnosticItem> &items)
 {
-    const LoadKind kind = m_pendingLoad;
-    m_pendingLoad = LoadKind::Restart;
+    const LoadKind kind = takePendingLoad();
     ++m_loadsFailed;
     const QString name = QFileInfo(file).fileName();
     if (kind == LoadKind::Apply) {

@@ -14,6 +14,7 @@
 #include <QThread>
 #include <QTimer>
 
+#include <deque>
 #include <optional>
 
 class QLabel;
@@ -56,6 +57,8 @@ public:
     long long framesReceived() const { return m_framesReceived; }
     int loadsCompleted() const { return m_loadsCompleted; }
     int loadsFailed() const { return m_loadsFailed; }
+    // Loads (opens, reloads, applies, restarts) asked for and not yet answered.
+    int loadsPending() const { return int(m_pendingLoads.size()); }
     QThread *workerThread() { return &m_thread; }
     int recordedFrames() const { return m_recordedFrames; }
     const Preferences &preferences() const { return m_preferences; }
@@ -128,6 +131,7 @@ private:
     // What the load that the window waits for was asked for: its result is handled so.
     enum class LoadKind { Open, Reload, Apply, Restart };
     void startLoad(const QString &path, LoadKind kind);
+    LoadKind takePendingLoad();
     void updateTitle();
     void buildEditMenu();
     void chooseFollow(const QStringList &bodies, const QString &trackBody);
@@ -177,7 +181,8 @@ private:
     ModelDocument *m_document = nullptr;
     EditorPanel *m_editorPanel = nullptr;
     QString m_file;
-    LoadKind m_pendingLoad = LoadKind::Restart;
+    // The loads asked of the simulation thread and not answered yet, oldest first.
+    std::deque<LoadKind> m_pendingLoads;
     bool m_needsFraming = false;
     // Frames per second: viewport frames counted over the last second while running.
     QTimer m_fpsTimer;

@@ -45,9 +45,28 @@ ModelDocument::ModelDocument(QPlainTextEdit *editor, QWidget *dialogParent)
         // Editors that replace the file take it off the watch list: watch it again.
         if (!m_watcher.files().contains(path) && QFileInfo::exists(path))
             m_watcher.addPath(path);
-        if (path == m_path && changedOnDisk())
-            emit fileChanged(path);
+        if (path == m_path)
+            checkDisk();
     });
+    m_poll.setInterval(1000);
+    connect(&m_poll, &QTimer::timeout, this, [this] {
+        if (!m_path.isEmpty() && stampNow() != m_seen)
+            checkDisk();
+    });
+    m_poll.start();
+}
+
+ModelDocument::Stamp ModelDocument::stampNow() const
+{
+    const QFileInfo info(m_path);
+    return info.exists() ? Stamp{info.lastModified(), info.size()} : Stamp{};
+}
+
+void ModelDocument::checkDisk()
+{
+    m_seen = stampNow();
+    if (changedOnDisk())
+        emit fileChanged(m_path);
 }
 
 bool ModelDocument::isModified() const
@@ -75,6 +94,7 @@ bool ModelDocument::load(const QString &path)
     const bool moved = absolute != m_path;
     m_path = absolute;
     watch(m_path);
+    m_seen = stampNow();
     if (moved)
         emit pathChanged(m_path);
     return true;
@@ -140,6 +160,7 @@ bool ModelDocument::saveAs()
     if (absolute != m_path) {
         m_path = absolute;
         watch(m_path);
+        m_seen = stampNow();
         emit pathChanged(m_path);
     }
     return true;
@@ -157,8 +178,10 @@ bool ModelDocument::write(const QString &path)
     }
     m_diskBytes = bytes;
     // QSaveFile replaces the file, so the watcher lost it.
-    if (path == m_path)
+    if (path == m_path) {
         watch(m_path);
+        m_seen = stampNow();
+    }
     m_editor->document()->setModified(false);
     emit saved(path);
     return true;

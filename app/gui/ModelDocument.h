@@ -5,10 +5,12 @@
 #pragma once
 
 #include <QByteArray>
+#include <QDateTime>
 #include <QFileSystemWatcher>
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <QTimer>
 
 #include <functional>
 
@@ -61,12 +63,23 @@ signals:
 private:
     bool write(const QString &path);
     void watch(const QString &path);
+    // On the watcher's report, or when the once-a-second look finds the file's time or size
+    // changed (a watcher can miss a change): tells when the bytes differ from the editor's.
+    void checkDisk();
+    struct Stamp {
+        QDateTime modified;
+        qint64 size = -1;
+        bool operator==(const Stamp &) const = default;
+    };
+    Stamp stampNow() const;
 
     QPlainTextEdit *m_editor;
     QWidget *m_parent;
     QString m_path;
     QByteArray m_diskBytes; // the file as last read or written
     QFileSystemWatcher m_watcher;
+    QTimer m_poll;
+    Stamp m_seen; // the file's time and size when last read, written or reported
 };
 
 } // namespace gaitsym::gui

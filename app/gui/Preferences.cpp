@@ -196,6 +196,7 @@ void PreferencesDialog::fill()
     integer("Image width", p.imageWidth, 16, 16384);
     integer("Image height", p.imageHeight, 16, 16384);
     auto *movie = new QLineEdit(p.moviePath);
+    movie->setObjectName("Framesfolder");
     connect(movie, &QLineEdit::textChanged, this, [&p](const QString &t) { p.moviePath = t; });
     m_form->addRow("Frames folder", movie);
 }

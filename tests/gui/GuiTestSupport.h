@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QDialog>
 #include <QFile>
+#include <QInputDialog>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -142,6 +143,46 @@ inline void installModalWatchdog()
         }
     });
     timer->start();
+}
+
+// File ▸ Open… answered with this file, as a user picks it in the file dialog.
+inline bool openThroughMenu(MainWindow &w, const QString &path)
+{
+    const FileNamePrompts::Single real = fileNamePrompts().openFileName;
+    fileNamePrompts().openFileName = [path](QWidget *, const QString &, const QString &,
+                                            const QString &) { return path; };
+    const bool triggered = trigger(w, "Open…");
+    fileNamePrompts().openFileName = real;
+    return triggered;
+}
+
+// Simulation ▸ Time Limit… answered with this many seconds (0: the model's own).
+inline bool setTimeLimit(MainWindow &w, double seconds)
+{
+    auto answered = whenModal([seconds](QWidget *modal) {
+        if (auto *dialog = qobject_cast<QInputDialog *>(modal)) {
+            dialog->setDoubleValue(seconds);
+            dialog->accept();
+        } else {
+            modal->close();
+        }
+    });
+    return trigger(w, "Time Limit…") && *answered;
+}
+
+// File ▸ Preferences… with `change` made in the dialog, then OK.
+inline bool changePreferences(MainWindow &w, std::function<void(QDialog *)> change)
+{
+    auto answered = whenModal([change](QWidget *modal) {
+        auto *dialog = qobject_cast<QDialog *>(modal);
+        if (!dialog) {
+            modal->close();
+            return;
+        }
+        change(dialog);
+        dialog->accept();
+    });
+    return trigger(w, "Preferences…") && *answered;
 }
 
 } // namespace gaitsym::gui::test

@@ -13,10 +13,12 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMenu>
@@ -24,6 +26,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSpinBox>
@@ -112,10 +115,18 @@ class TestGui : public QObject {
 
     bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
     {
+        // Earlier loads answered first, so that their answers are not taken for this one's.
+        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
+            return false;
         const int loads = w.loadsCompleted(), fails = w.loadsFailed();
-        w.openFile(path);
+        if (!openThroughMenu(w, path))
+            return false;
         const bool done = QTest::qWaitFor(
-            [&] { return w.loadsCompleted() > loads || w.loadsFailed() > fails; }, 30000);
+            [&] {
+                return w.loadsPending() == 0 &&
+                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
+            },
+            30000);
         return done && (w.loadsCompleted() > loads) == expectSuccess;
     }
 
@@ -143,14 +154,16 @@ private slots:
 
     void cleanupTestCase() { m_window.reset(); }
 
-    // Open the example, run 1000 steps: the time is 1000 h.
+    // Open the example, ten Step Frames of 100 steps: the time is 1000 h.
     void runThousandSteps()
     {
         MainWindow &w = *m_window;
         QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
-        w.stepSimulation(1000);
-        QVERIFY(waitForSteps(w, 1000));
+        for (int i = 1; i <= 10; ++i) {
+            QVERIFY(trigger(w, "Step Frame"));
+            QVERIFY(waitForSteps(w, 100 * i));
+        }
         QVERIFY(std::abs(w.lastStatus().time - 1000 * 1e-4) < 1e-9);
         QVERIFY(w.viewport()->framesDrawn() > 0);
     }
@@ -171,7 +184,7 @@ private slots:
         QVERIFY2(!w.lastStatus().ended, qPrintable(w.lastStatus().endReason));
         const long long before = w.lastStatus().steps;
         QVERIFY(before > 0);
-        w.stepSimulation(1);
+        QVERIFY(trigger(w, "Step"));
         QVERIFY(waitForSteps(w, before + 1));
         QTest::qWait(200);
         QCOMPARE(w.lastStatus().steps, before + 1);
@@ -205,8 +218,9 @@ private slots:
         QCOMPARE(w.currentFile(), QFileInfo(kExample).absoluteFilePath());
         QVERIFY(w.viewport()->currentScene());
         QCOMPARE(w.viewport()->currentScene()->bodies.size(), size_t(5));
-        w.stepSimulation(10);
-        QVERIFY(waitForSteps(w, 10));
+        const long long before = w.lastStatus().steps;
+        QVERIFY(trigger(w, "Step Frame"));
+        QVERIFY(waitForSteps(w, before + 100));
         // A missing file and a folder are said to be so.
         QVERIFY(openAndWait(w, dir.filePath("nothere.xml"), false));
         QVERIFY(w.statusList()->item(1)->text().contains("does not exist"));
@@ -238,7 +252,7 @@ private slots:
             timerFired = true;
             loadedFirst = w.loadsCompleted() > loads;
         });
-        w.openFile(chimp);
+        QVERIFY(openThroughMenu(w, chimp));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 60000));
         QVERIFY(timerFired);
         QVERIFY(!loadedFirst);
@@ -471,7 +485,7 @@ private slots:
         QCOMPARE(w.modelInfo().bodies, QStringList({"Body0", "Body1"}));
         QVERIFY(w.viewport()->currentScene()->bodies.at(0).mesh);
         QVERIFY(w.currentFile().endsWith("/left.xml"));
-        w.stepSimulation(100);
+        QVERIFY(trigger(w, "Step Frame"));
         QVERIFY(waitForSteps(w, 100));
         QVERIFY(openAndWait(w, kExample));
     }
@@ -494,74 +508,108 @@ private slots:
         Preferences().save(); // the defaults again for the other tests
     }
 
-    // Record frames: one PNG every 1/fps of simulated time, at the preferences' size.
+    // Record Frames: one PNG every 1/fps of simulated time, at the preferences' size, into
+    // the preferences' frames folder; a run of 0.1 s gives frames at 0, 1/30, 2/30 and 3/30 s.
     void recordFramesWritesTheExpectedNumber()
     {
         MainWindow &w = *m_window;
-        Preferences p = w.preferences();
-        p.imageWidth = 160;
-        p.imageHeight = 120;
-        p.recordFps = 30;
-        w.applyPreferences(p);
-        QVERIFY(trigger(w, "Restart"));
-        QVERIFY(waitForSteps(w, 0));
         QTemporaryDir dir;
-        w.startRecording(dir.filePath("frames"));
-        w.stepSimulation(1000); // 0.1 s: frames at 0, 1/30, 2/30 and 3/30 s
-        QVERIFY(waitForSteps(w, 1000));
+        const QString frames = dir.filePath("frames");
+        QVERIFY(changePreferences(w, [&](QDialog *d) {
+            d->findChild<QSpinBox *>("Imagewidth")->setValue(160);
+            d->findChild<QSpinBox *>("Imageheight")->setValue(120);
+            d->findChild<QDoubleSpinBox *>("Recordingframespersimulatedsecond")->setValue(30);
+            d->findChild<QLineEdit *>("Framesfolder")->setText(frames);
+        }));
+        QVERIFY(setTimeLimit(w, 0.1));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 0.1; }, 10000));
+        QVERIFY(trigger(w, "Record Frames"));
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 20000));
         QVERIFY(QTest::qWaitFor([&] { return w.recordedFrames() == 4; }, 20000));
-        w.stopRecording();
-        const QStringList files = QDir(dir.filePath("frames")).entryList({"*.png"});
+        QVERIFY(trigger(w, "Record Frames"));
+        const QStringList files = QDir(frames).entryList({"*.png"});
         QCOMPARE(files.size(), 4);
         QCOMPARE(QImage(dir.filePath("frames/frame000003.png")).size(), QSize(160, 120));
-        w.applyPreferences(Preferences());
+        QVERIFY(changePreferences(w, [](QDialog *d) {
+            QTest::mouseClick(
+                d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::RestoreDefaults),
+                Qt::LeftButton);
+        }));
+        QVERIFY(setTimeLimit(w, 0));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 3; }, 10000));
     }
 
-    // Record Movie streams the frames to ffmpeg when it is installed, and says how to get it
+    // Record Movie… streams the frames to ffmpeg when it is installed, and says how to get it
     // when it is not.
     void recordMovie()
     {
         MainWindow &w = *m_window;
         QTemporaryDir dir;
         const QString path = dir.filePath("run.mp4");
+        const FileNamePrompts real = fileNamePrompts();
+        fileNamePrompts().saveFileName = [path](QWidget *, const QString &, const QString &,
+                                                const QString &) { return path; };
         if (render::MovieWriter::findFfmpeg().empty()) {
-            QTimer::singleShot(500, [] {
-                if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
-                    box->accept();
-            });
-            QVERIFY(!w.startMovie(path));
+            QString said;
+            auto answered = answerQuestion(QMessageBox::Ok, &said);
+            QVERIFY(trigger(w, "Record Movie…"));
+            fileNamePrompts() = real;
+            QVERIFY(*answered);
+            QVERIFY(said.contains("ffmpeg"));
+            QVERIFY(!findAction(w, "Record Movie…")->isChecked());
             return;
         }
-        Preferences p = w.preferences();
-        p.imageWidth = 160;
-        p.imageHeight = 120;
-        w.applyPreferences(p);
+        QVERIFY(changePreferences(w, [&](QDialog *d) {
+            d->findChild<QSpinBox *>("Imagewidth")->setValue(160);
+            d->findChild<QSpinBox *>("Imageheight")->setValue(120);
+        }));
+        QVERIFY(setTimeLimit(w, 0.1));
         QVERIFY(trigger(w, "Restart"));
-        QVERIFY(waitForSteps(w, 0));
-        QVERIFY(w.startMovie(path));
-        w.stepSimulation(1000);
-        QVERIFY(waitForSteps(w, 1000));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 0.1; }, 10000));
+        QVERIFY(trigger(w, "Record Movie…"));
+        fileNamePrompts() = real;
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 20000));
         QVERIFY(QTest::qWaitFor([&] { return w.recordedFrames() == 4; }, 20000));
-        w.stopRecording();
+        QVERIFY(trigger(w, "Record Movie…"));
         QVERIFY2(QTest::qWaitFor([&] { return QFile::exists(path); }, 20000),
                  qPrintable(w.statusBar()->currentMessage()));
         QVERIFY(QFileInfo(path).size() > 0);
         QVERIFY(!QFile::exists(dir.filePath("run.partial.mp4")));
-        w.applyPreferences(Preferences());
+        QVERIFY(changePreferences(w, [](QDialog *d) {
+            QTest::mouseClick(
+                d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::RestoreDefaults),
+                Qt::LeftButton);
+        }));
+        QVERIFY(setTimeLimit(w, 0));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 3; }, 10000));
     }
 
-    // The GUI's snapshot is the viewport's picture; the model state saves and reopens.
+    // Snapshot… writes the viewport's picture beside the model (SnapshotNNNNN.png, one more
+    // than the highest); Save Model State As… writes a model that opens again.
     void snapshotAndModelState()
     {
         MainWindow &w = *m_window;
         QTemporaryDir dir;
-        QVERIFY(w.snapshot(dir.filePath("snap.png")));
-        const QImage saved(dir.filePath("snap.png"));
+        QVERIFY(openAndWait(w, copyOf(dir, kExample, "snapped.xml")));
+        QVERIFY(trigger(w, "Snapshot…"));
+        QVERIFY(QFile::exists(dir.filePath("Snapshot00000.png")));
+        QVERIFY(trigger(w, "Snapshot…"));
+        const QImage saved(dir.filePath("Snapshot00001.png"));
         QCOMPARE(saved.size(), w.viewport()->grabFramebuffer().size());
-        w.stepSimulation(500);
-        QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 20000));
-        QCOMPARE(w.saveModelState(dir.filePath("state.xml"), false), QString());
-        QVERIFY(openAndWait(w, dir.filePath("state.xml")));
+        QVERIFY(trigger(w, "Step Frame"));
+        QVERIFY(waitForSteps(w, 100));
+        const FileNamePrompts real = fileNamePrompts();
+        const QString state = dir.filePath("state.xml");
+        fileNamePrompts().saveFileName = [state](QWidget *, const QString &, const QString &,
+                                                 const QString &) { return state; };
+        QVERIFY(trigger(w, "Save Model State As…"));
+        fileNamePrompts() = real;
+        QVERIFY(openAndWait(w, state));
         QVERIFY(openAndWait(w, kExample));
     }
 
@@ -602,7 +650,9 @@ private slots:
     void viewportMatchesOffscreen()
     {
         MainWindow &w = *m_window;
-        w.stepSimulation(500);
+        const long long before = w.lastStatus().steps;
+        QVERIFY(trigger(w, "Step Frame"));
+        QVERIFY(waitForSteps(w, before + 100));
         QTest::qWait(300);
         Viewport *v = w.viewport();
         const QImage onScreen = v->grabFramebuffer().convertToFormat(QImage::Format_RGB888);

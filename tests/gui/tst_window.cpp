@@ -142,57 +142,41 @@ class TestWindow : public QObject {
 
     bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
     {
+        // Earlier loads answered first, so that their answers are not taken for this one's.
+        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
+            return false;
         const int loads = w.loadsCompleted(), fails = w.loadsFailed();
-        if (!w.openFile(path))
+        if (!openThroughMenu(w, path))
             return false;
         const bool done = QTest::qWaitFor(
-            [&] { return w.loadsCompleted() > loads || w.loadsFailed() > fails; }, 30000);
+            [&] {
+                return w.loadsPending() == 0 &&
+                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
+            },
+            30000);
         return done && (w.loadsCompleted() > loads) == expectSuccess;
     }
 
     // Triggers an action and waits for the load (open, reload, apply, restart) it starts.
     bool triggerAndWaitForLoad(MainWindow &w, const QString &action, bool expectSuccess = true)
     {
+        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
+            return false;
         const int loads = w.loadsCompleted(), fails = w.loadsFailed();
         if (!trigger(w, action))
             return false;
         const bool done = QTest::qWaitFor(
-            [&] { return w.loadsCompleted() > loads || w.loadsFailed() > fails; }, 30000);
+            [&] {
+                return w.loadsPending() == 0 &&
+                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
+            },
+            30000);
         return done && (w.loadsCompleted() > loads) == expectSuccess;
     }
 
     bool waitUntilEnded(MainWindow &w, int ms = 60000)
     {
         return QTest::qWaitFor([&] { return w.lastStatus().ended && !w.lastStatus().running; }, ms);
-    }
-
-    // Time Limit… answered with this many seconds (0: the model's own).
-    bool setTimeLimit(MainWindow &w, double seconds)
-    {
-        auto answered = whenModal([seconds](QWidget *modal) {
-            if (auto *dialog = qobject_cast<QInputDialog *>(modal)) {
-                dialog->setDoubleValue(seconds);
-                dialog->accept();
-            } else {
-                modal->close();
-            }
-        });
-        return trigger(w, "Time Limit…") && *answered;
-    }
-
-    // File ▸ Preferences… with `change` applied to the dialog, then OK.
-    bool changePreferences(MainWindow &w, std::function<void(QDialog *)> change)
-    {
-        auto answered = whenModal([change](QWidget *modal) {
-            auto *dialog = qobject_cast<QDialog *>(modal);
-            if (!dialog) {
-                modal->close();
-                return;
-            }
-            change(dialog);
-            dialog->accept();
-        });
-        return trigger(w, "Preferences…") && *answered;
     }
 
 private slots:
