@@ -604,6 +604,10 @@ void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &it
         // The editor shows the file just opened (the user was asked about unsaved text).
         if (!m_document->load(m_file))
             statusBar()->showMessage("Cannot read " + m_file + " into the editor", 5000);
+        // New from Geometry's model is in a temporary folder: Save asks where it goes.
+        m_document->setTemporary(!m_newModelFolder.isEmpty() &&
+                                 QFileInfo(m_file).absolutePath() ==
+                                     QFileInfo(m_newModelFolder).absoluteFilePath());
         m_banner->hide();
     }
     if (kind != LoadKind::Restart)

@@ -1,6 +1,7 @@
 // ModelDocument: the editor's file, its unsaved changes, and the questions before losing them.
 #include "ModelDocument.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -93,6 +94,7 @@ bool ModelDocument::load(const QString &path)
     m_editor->document()->setModified(false);
     const bool moved = absolute != m_path;
     m_path = absolute;
+    m_temporary = false;
     watch(m_path);
     m_seen = stampNow();
     if (moved)
@@ -132,7 +134,7 @@ bool ModelDocument::maybeReplace(const QString &action)
 
 bool ModelDocument::save()
 {
-    if (m_path.isEmpty())
+    if (m_path.isEmpty() || m_temporary)
         return saveAs();
     if (changedOnDisk()) {
         const auto answer = QMessageBox::warning(
@@ -149,7 +151,10 @@ bool ModelDocument::save()
 
 bool ModelDocument::saveAs()
 {
-    const QString suggested = m_path.isEmpty() ? QString("model.xml") : m_path;
+    // A temporary file's name is suggested in the home folder rather than in its own.
+    const QString suggested = m_path.isEmpty() ? QString("model.xml")
+                              : m_temporary    ? QDir::home().filePath(QFileInfo(m_path).fileName())
+                                               : m_path;
     const QString path = fileNamePrompts().saveFileName(m_parent, "Save the model as", suggested,
                                                         "GaitSym models (*.xml);;All (*)");
     if (path.isEmpty())
@@ -157,6 +162,7 @@ bool ModelDocument::saveAs()
     const QString absolute = QFileInfo(path).absoluteFilePath();
     if (!write(absolute))
         return false;
+    m_temporary = false;
     if (absolute != m_path) {
         m_path = absolute;
         watch(m_path);

@@ -53,6 +53,10 @@ public:
     bool saveAs();
     // The file's bytes differ from what was last read or written.
     bool changedOnDisk() const;
+    // A file in a temporary folder (New from Geometry's): Save asks where to put it, as Save
+    // As does. Loading another file, or saving elsewhere, ends it.
+    void setTemporary(bool temporary) { m_temporary = temporary; }
+    bool isTemporary() const { return m_temporary; }
 
 signals:
     void pathChanged(const QString &path);
@@ -80,6 +84,7 @@ private:
     QFileSystemWatcher m_watcher;
     QTimer m_poll;
     Stamp m_seen; // the file's time and size when last read, written or reported
+    bool m_temporary = false;
 };
 
 } // namespace gaitsym::gui

@@ -493,19 +493,30 @@ private slots:
     // A preference set in the dialog survives a restart of the application.
     void preferencesSurviveARestart()
     {
-        PreferencesDialog dialog(m_window->preferences());
-        auto *radius = dialog.findChild<QDoubleSpinBox *>("Muscleradius(m)");
-        QVERIFY(radius);
-        radius->setValue(0.0123);
-        auto *stride = dialog.findChild<QSpinBox *>("Stepsbetweendisplayedframes");
-        QVERIFY(stride);
-        stride->setValue(37);
-        dialog.preferences().save();
+        MainWindow &w = *m_window;
+        bool found = false;
+        QVERIFY(changePreferences(w, [&](QDialog *d) {
+            auto *radius = d->findChild<QDoubleSpinBox *>("Muscleradius(m)");
+            auto *stride = d->findChild<QSpinBox *>("Stepsbetweendisplayedframes");
+            found = radius && stride;
+            if (found) {
+                radius->setValue(0.0123);
+                stride->setValue(37);
+            }
+        }));
+        QVERIFY(found);
+        QCOMPARE(w.viewport()->style().strapRadius, 0.0123);
         MainWindow again;
         QCOMPARE(again.preferences().strapRadius, 0.0123);
         QCOMPARE(again.viewport()->style().strapRadius, 0.0123);
         QCOMPARE(again.preferences().stride, 37);
-        Preferences().save(); // the defaults again for the other tests
+        // The defaults again for the other tests.
+        QVERIFY(changePreferences(w, [](QDialog *d) {
+            QTest::mouseClick(
+                d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::RestoreDefaults),
+                Qt::LeftButton);
+        }));
+        QCOMPARE(w.preferences().stride, 100);
     }
 
     // Record Frames: one PNG every 1/fps of simulated time, at the preferences' size, into

@@ -611,8 +611,8 @@ private slots:
         QVERIFY(openAndWait(w, kExample));
     }
 
-    // Item 4: a model made by New from Geometry is saved where the user says with Save As, and
-    // Save writes there from then on.
+    // Item 4: a model made by New from Geometry is saved where the user says (its first Save
+    // asks, as Save As does), and Save writes there from then on.
     void saveAsPutsANewModelWhereTheUserSays()
     {
         MainWindow &w = *m_window;
@@ -626,19 +626,30 @@ private slots:
         const QString chosen = dir.filePath("mine.xml");
         fileNamePrompts().saveFileName = [chosen](QWidget *, const QString &, const QString &,
                                                   const QString &) { return chosen; };
-        QVERIFY(trigger(w, "Save As…"));
+        const QByteArray before = readFile(temporary);
+        QVERIFY(w.document()->isTemporary());
+        QVERIFY(trigger(w, "Save"));
         QCOMPARE(QString::fromUtf8(readFile(chosen)), w.editor()->toPlainText());
+        QVERIFY(!w.document()->isTemporary());
         QCOMPARE(w.document()->path(), chosen);
         QVERIFY(w.windowTitle().contains("mine.xml"));
         QVERIFY(w.recentFiles().contains(chosen));
-        const QByteArray before = readFile(temporary);
+        fileNamePrompts().saveFileName = [](QWidget *, const QString &, const QString &,
+                                            const QString &) { return QString(); };
         typeAtEnd(w, kTyped);
         QVERIFY(trigger(w, "Save"));
         QVERIFY(readFile(chosen).endsWith(kTyped.toUtf8()));
         QCOMPARE(readFile(temporary), before);
+        // Save As… to yet another file.
+        const QString another = dir.filePath("another.xml");
+        fileNamePrompts().saveFileName = [another](QWidget *, const QString &, const QString &,
+                                                   const QString &) { return another; };
+        QVERIFY(trigger(w, "Save As…"));
+        QCOMPARE(readFile(another), readFile(chosen));
+        QCOMPARE(w.document()->path(), another);
         // Apply runs the saved file's text as the model of mine.xml.
         QVERIFY(triggerAndWaitForLoad(w, "Apply"));
-        QCOMPARE(w.currentFile(), chosen);
+        QCOMPARE(w.currentFile(), another);
         QVERIFY(openAndWait(w, kExample));
     }
 
