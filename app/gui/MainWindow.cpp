@@ -639,6 +639,7 @@ void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &it
 void MainWindow::chooseFollow(const QStringList &bodies, const QString &trackBody)
 {
     // The user's choice while its body exists, else TrackBodyID, else none.
+    const QString before = m_follow->currentText();
     QString follow;
     if (m_followChoice && (m_followChoice->isEmpty() || bodies.contains(*m_followChoice)))
         follow = *m_followChoice;
@@ -654,7 +655,7 @@ void MainWindow::chooseFollow(const QStringList &bodies, const QString &trackBod
     const double offset = m_viewport->camera().trackingOffset;
     setFollowBody(follow);
     // The same body followed as before keeps the camera's offset from it.
-    if (!follow.isEmpty())
+    if (!follow.isEmpty() && follow == before)
         m_viewport->camera().trackingOffset = offset;
 }
 
