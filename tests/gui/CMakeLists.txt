@@ -9,7 +9,8 @@ if(TARGET gaitsym_gui_lib)
     target_compile_definitions(tst_gui PRIVATE
         GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
         GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"
-        GAITSYM_GUI_EXECUTABLE="$<TARGET_FILE:gaitsym-gui>")
+        GAITSYM_GUI_EXECUTABLE="$<TARGET_FILE:gaitsym-gui>"
+        GAITSYM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
     add_dependencies(tst_gui gaitsym-gui)
     add_test(NAME gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:tst_gui>)
     set_tests_properties(gui PROPERTIES LABELS "gui" ENVIRONMENT "QT_QPA_PLATFORM=xcb")

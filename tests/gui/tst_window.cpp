@@ -269,6 +269,22 @@ private slots:
         QCOMPARE(findAction(w, "New from Geometry…")->shortcut(), QKeySequence("Ctrl+Shift+N"));
         QCOMPARE(findAction(w, "Step Frame")->shortcut(), QKeySequence("Ctrl+Shift+T"));
 
+        // docs/gui.md's table has a row naming each menu action with its key.
+        const QStringList rows = QString::fromUtf8(readFile(GAITSYM_DOCS_DIR "/gui.md"))
+                                     .split('\n')
+                                     .filter(QRegularExpression("^\\|"));
+        QVERIFY(!rows.isEmpty());
+        for (QAction *a : withKeys) {
+            const QString name = QString(a->text()).remove('&');
+            if (!findAction(w, name))
+                continue;
+            const QString key = a->shortcut().toString(QKeySequence::PortableText);
+            bool documented = false;
+            for (const QString &row : rows)
+                documented |= row.contains(name) && row.contains(key);
+            QVERIFY2(documented, qPrintable(name + " " + key + " is not in docs/gui.md"));
+        }
+
         QString listed;
         auto answered = answerQuestion(QMessageBox::Close, &listed);
         QVERIFY(trigger(w, "Keyboard Shortcuts"));
