@@ -2,6 +2,7 @@
 // restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
 // body, the viewport's picture against the offscreen renderer's, the 3D cursor and the live
 // plot.
+#include "GuiTestSupport.h"
 #include "ImageCompare.h"
 #include "MainWindow.h"
 #include "MovieWriter.h"
@@ -12,17 +13,20 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
-#include <QMessageBox>
 #include <QMenu>
-#include <QDockWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSpinBox>
@@ -37,6 +41,7 @@
 
 using namespace gaitsym;
 using namespace gaitsym::gui;
+using namespace gaitsym::gui::test;
 
 namespace {
 
@@ -110,10 +115,18 @@ class TestGui : public QObject {
 
     bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
     {
+        // Earlier loads answered first, so that their answers are not taken for this one's.
+        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
+            return false;
         const int loads = w.loadsCompleted(), fails = w.loadsFailed();
-        w.openFile(path);
+        if (!openThroughMenu(w, path))
+            return false;
         const bool done = QTest::qWaitFor(
-            [&] { return w.loadsCompleted() > loads || w.loadsFailed() > fails; }, 30000);
+            [&] {
+                return w.loadsPending() == 0 &&
+                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
+            },
+            30000);
         return done && (w.loadsCompleted() > loads) == expectSuccess;
     }
 
@@ -141,14 +154,16 @@ private slots:
 
     void cleanupTestCase() { m_window.reset(); }
 
-    // Open the example, run 1000 steps: the time is 1000 h.
+    // Open the example, ten Step Frames of 100 steps: the time is 1000 h.
     void runThousandSteps()
     {
         MainWindow &w = *m_window;
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
-        w.stepSimulation(1000);
-        QVERIFY(waitForSteps(w, 1000));
+        for (int i = 1; i <= 10; ++i) {
+            QVERIFY(trigger(w, "Step Frame"));
+            QVERIFY(waitForSteps(w, 100 * i));
+        }
         QVERIFY(std::abs(w.lastStatus().time - 1000 * 1e-4) < 1e-9);
         QVERIFY(w.viewport()->framesDrawn() > 0);
     }
@@ -159,17 +174,17 @@ private slots:
         // From the start, and paused as soon as it runs: a fast machine running flat out
         // would otherwise reach the hopper's 3 s time limit before the pause arrives.
         MainWindow &w = *m_window;
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(waitForSteps(w, 0));
-        w.runSimulation();
-        QVERIFY(QTest::qWaitFor(
-            [&] { return w.lastStatus().running && w.lastStatus().steps > 0; }, 10000));
-        w.pauseSimulation();
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().running && w.lastStatus().steps > 0; },
+                                10000));
+        QVERIFY(trigger(w, "Pause"));
         QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 10000));
         QVERIFY2(!w.lastStatus().ended, qPrintable(w.lastStatus().endReason));
         const long long before = w.lastStatus().steps;
         QVERIFY(before > 0);
-        w.stepSimulation(1);
+        QVERIFY(trigger(w, "Step"));
         QVERIFY(waitForSteps(w, before + 1));
         QTest::qWait(200);
         QCOMPARE(w.lastStatus().steps, before + 1);
@@ -179,7 +194,7 @@ private slots:
     {
         MainWindow &w = *m_window;
         QVERIFY(w.lastStatus().steps > 0);
-        w.restartSimulation();
+        QVERIFY(trigger(w, "Restart"));
         QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().steps == 0; }, 10000));
         QCOMPARE(w.lastStatus().time, 0.0);
     }
@@ -203,8 +218,9 @@ private slots:
         QCOMPARE(w.currentFile(), QFileInfo(kExample).absoluteFilePath());
         QVERIFY(w.viewport()->currentScene());
         QCOMPARE(w.viewport()->currentScene()->bodies.size(), size_t(5));
-        w.stepSimulation(10);
-        QVERIFY(waitForSteps(w, 10));
+        const long long before = w.lastStatus().steps;
+        QVERIFY(trigger(w, "Step Frame"));
+        QVERIFY(waitForSteps(w, before + 100));
         // A missing file and a folder are said to be so.
         QVERIFY(openAndWait(w, dir.filePath("nothere.xml"), false));
         QVERIFY(w.statusList()->item(1)->text().contains("does not exist"));
@@ -236,7 +252,7 @@ private slots:
             timerFired = true;
             loadedFirst = w.loadsCompleted() > loads;
         });
-        w.openFile(chimp);
+        QVERIFY(openThroughMenu(w, chimp));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 60000));
         QVERIFY(timerFired);
         QVERIFY(!loadedFirst);
@@ -271,7 +287,7 @@ private slots:
         text.replace("TimeLimit=\"3\"", "TimeLimit=\"0.5\"");
         w.editor()->setPlainText(text);
         const int loads = w.loadsCompleted();
-        w.applyEditor();
+        QVERIFY(trigger(w, "Apply"));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
         QCOMPARE(w.modelInfo().timeLimit, 0.5);
         QCOMPARE(w.viewport()->camera().azimuthDegrees, 33.0);
@@ -284,7 +300,7 @@ private slots:
         lines[line].replace("IntegrationStepSize=\"1e-4\"", "IntegrationStepSize=\"1e-4x\"");
         w.editor()->setPlainText(lines.join('\n'));
         const int fails = w.loadsFailed();
-        w.applyEditor();
+        QVERIFY(trigger(w, "Apply"));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsFailed() > fails; }, 20000));
         QListWidgetItem *error = nullptr;
         for (int i = 0; i < w.statusList()->count(); ++i)
@@ -309,7 +325,7 @@ private slots:
         const QString path = copyOf(dir, kExample, "watched.xml");
         QVERIFY(openAndWait(w, path));
         w.editor()->setPlainText(w.editor()->toPlainText() + "<!-- saved -->\n");
-        QVERIFY(w.saveEditor());
+        QVERIFY(trigger(w, "Save"));
         QFile saved(path);
         QVERIFY(saved.open(QIODevice::ReadOnly));
         QVERIFY(saved.readAll().endsWith("<!-- saved -->\n"));
@@ -349,29 +365,11 @@ private slots:
         w.viewport()->camera().azimuthDegrees = 47;
         w.viewport()->camera().distance = 3.25;
         const int loads = w.loadsCompleted();
-        w.reload();
+        QVERIFY(trigger(w, "Reload"));
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
         QTest::qWait(100);
         QCOMPARE(w.viewport()->camera().azimuthDegrees, 47.0);
         QCOMPARE(w.viewport()->camera().distance, 3.25);
-    }
-
-    // Save Default View keeps the camera; Load Default View brings it back.
-    void defaultView()
-    {
-        MainWindow &w = *m_window;
-        render::Camera &c = w.viewport()->camera();
-        c.azimuthDegrees = 21;
-        c.distance = 4.5;
-        c.target = {0.5, 0.25, 0.75};
-        w.saveDefaultView();
-        c.azimuthDegrees = 80;
-        c.distance = 9;
-        c.target = {0, 0, 0};
-        w.loadDefaultView();
-        QCOMPARE(c.azimuthDegrees, 21.0);
-        QCOMPARE(c.distance, 4.5);
-        QVERIFY((c.target - Eigen::Vector3d(0.5, 0.25, 0.75)).norm() < 1e-12);
     }
 
     // Front, right and top put the eye on +X, −Y and +Z of the target.
@@ -379,16 +377,16 @@ private slots:
     {
         MainWindow &w = *m_window;
         render::Camera &c = w.viewport()->camera();
-        w.showFrontView();
+        QVERIFY(trigger(w, "Front"));
         Eigen::Vector3d d = (c.eye() - c.target).normalized();
         QVERIFY((d - Eigen::Vector3d::UnitX()).norm() < 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
         d = (c.eye() - c.target).normalized();
         QVERIFY((d + Eigen::Vector3d::UnitY()).norm() < 1e-9);
-        w.showTopView();
+        QVERIFY(trigger(w, "Top"));
         d = (c.eye() - c.target).normalized();
         QVERIFY((d - Eigen::Vector3d::UnitZ()).norm() < 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
     }
 
     // The View dock's discs (GaitSym 2014's ViewControlWidget): a click snaps to the nearest
@@ -407,7 +405,7 @@ private slots:
         };
         // The side disc's centre is the side view (eye on −Y), its right edge the front view
         // (eye on +X); the top disc's centre is the top view.
-        w.showFrontView();
+        QVERIFY(trigger(w, "Front"));
         click({0, -1, 0});
         QVERIFY((eyeDirection() - Eigen::Vector3d(0, -1, 0)).norm() < 1e-9);
         click({0.999, -0.04, 0});
@@ -428,11 +426,11 @@ private slots:
         // A click marks the preset it chose; the menu's views move the mark too.
         QVERIFY(std::abs(std::asin(vc->currentDirection().z()) * 180 / std::numbers::pi - 22.5) <
                 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
         QVERIFY((vc->currentDirection() - Eigen::Vector3d(0, -1, 0)).norm() < 1e-9);
-        w.showTopView();
+        QVERIFY(trigger(w, "Top"));
         QVERIFY((vc->currentDirection() - Eigen::Vector3d(0, 0, 1)).norm() < 1e-9);
-        w.showRightView();
+        QVERIFY(trigger(w, "Right"));
     }
 
     // Every dock closed by its button comes back from View ▸ Panels (the layout is kept
@@ -465,28 +463,6 @@ private slots:
         }
     }
 
-    // Following a body: the drawn camera's target X is the body's X.
-    void followABody()
-    {
-        MainWindow &w = *m_window;
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        w.setFollowBody("LeftShank");
-        w.stepSimulation(2000);
-        QVERIFY(waitForSteps(w, 2000));
-        QTest::qWait(100);
-        const auto scene = w.viewport()->currentScene();
-        QVERIFY(scene && scene->trackBodyPosition);
-        const scene::Body *shank = nullptr;
-        for (const auto &b : scene->bodies)
-            if (b.id == "LeftShank")
-                shank = &b;
-        QVERIFY(shank);
-        QVERIFY(std::abs(w.viewport()->drawnCamera().target.x() - shank->pose.position.x()) <
-                1e-12);
-        w.setFollowBody("Pelvis");
-    }
-
     // Two mesh files make a model with two bodies that runs.
     void newFromGeometry()
     {
@@ -499,12 +475,17 @@ private slots:
                 "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
         }
         const int loads = w.loadsCompleted();
-        w.newFromGeometry({dir.filePath("left.obj"), dir.filePath("right.obj")});
+        const QStringList meshes{dir.filePath("left.obj"), dir.filePath("right.obj")};
+        const FileNamePrompts real = fileNamePrompts();
+        fileNamePrompts().openFileNames = [meshes](QWidget *, const QString &, const QString &,
+                                                   const QString &) { return meshes; };
+        QVERIFY(trigger(w, "New from Geometry…"));
+        fileNamePrompts() = real;
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
         QCOMPARE(w.modelInfo().bodies, QStringList({"Body0", "Body1"}));
         QVERIFY(w.viewport()->currentScene()->bodies.at(0).mesh);
         QVERIFY(w.currentFile().endsWith("/left.xml"));
-        w.stepSimulation(100);
+        QVERIFY(trigger(w, "Step Frame"));
         QVERIFY(waitForSteps(w, 100));
         QVERIFY(openAndWait(w, kExample));
     }
@@ -512,115 +493,134 @@ private slots:
     // A preference set in the dialog survives a restart of the application.
     void preferencesSurviveARestart()
     {
-        PreferencesDialog dialog(m_window->preferences());
-        auto *radius = dialog.findChild<QDoubleSpinBox *>("Muscleradius(m)");
-        QVERIFY(radius);
-        radius->setValue(0.0123);
-        auto *stride = dialog.findChild<QSpinBox *>("Stepsbetweendisplayedframes");
-        QVERIFY(stride);
-        stride->setValue(37);
-        dialog.preferences().save();
+        MainWindow &w = *m_window;
+        bool found = false;
+        QVERIFY(changePreferences(w, [&](QDialog *d) {
+            auto *radius = d->findChild<QDoubleSpinBox *>("Muscleradius(m)");
+            auto *stride = d->findChild<QSpinBox *>("Stepsbetweendisplayedframes");
+            found = radius && stride;
+            if (found) {
+                radius->setValue(0.0123);
+                stride->setValue(37);
+            }
+        }));
+        QVERIFY(found);
+        QCOMPARE(w.viewport()->style().strapRadius, 0.0123);
         MainWindow again;
         QCOMPARE(again.preferences().strapRadius, 0.0123);
         QCOMPARE(again.viewport()->style().strapRadius, 0.0123);
         QCOMPARE(again.preferences().stride, 37);
-        Preferences().save(); // the defaults again for the other tests
+        // The defaults again for the other tests.
+        QVERIFY(changePreferences(w, [](QDialog *d) {
+            QTest::mouseClick(
+                d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::RestoreDefaults),
+                Qt::LeftButton);
+        }));
+        QCOMPARE(w.preferences().stride, 100);
     }
 
-    // The output selection writes the chosen elements' dump files.
-    void outputSelectionWritesDumps()
-    {
-        MainWindow &w = *m_window;
-        QTemporaryDir dir;
-        QVERIFY(w.modelInfo().dumpable.contains("Pelvis"));
-        QVERIFY(w.modelInfo().dumpable.contains("LeftKneeExtensor"));
-        const int loads = w.loadsCompleted();
-        w.setDumps({"Pelvis", "LeftKneeExtensor"}, dir.path());
-        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
-        w.stepSimulation(100);
-        QVERIFY(waitForSteps(w, 100));
-        const int again = w.loadsCompleted();
-        w.setDumps({}, QString()); // restarts: the files are complete
-        QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > again; }, 20000));
-        for (const char *name :
-             {"Pelvis.dump", "LeftKneeExtensor.dump", "LeftKneeExtensorStrap.dump"}) {
-            QFile f(dir.filePath(name));
-            QVERIFY2(f.open(QIODevice::ReadOnly), name);
-            const QList<QByteArray> lines = f.readAll().split('\n');
-            QVERIFY2(lines.first().startsWith("Time"), name);
-            QVERIFY2(lines.size() >= 100, name);
-        }
-        QVERIFY(!QFile::exists(dir.filePath("Pelvis.dump.tmp")));
-    }
-
-    // Record frames: one PNG every 1/fps of simulated time, at the preferences' size.
+    // Record Frames: one PNG every 1/fps of simulated time, at the preferences' size, into
+    // the preferences' frames folder; a run of 0.1 s gives frames at 0, 1/30, 2/30 and 3/30 s.
     void recordFramesWritesTheExpectedNumber()
     {
         MainWindow &w = *m_window;
-        Preferences p = w.preferences();
-        p.imageWidth = 160;
-        p.imageHeight = 120;
-        p.recordFps = 30;
-        w.applyPreferences(p);
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
         QTemporaryDir dir;
-        w.startRecording(dir.filePath("frames"));
-        w.stepSimulation(1000); // 0.1 s: frames at 0, 1/30, 2/30 and 3/30 s
-        QVERIFY(waitForSteps(w, 1000));
+        const QString frames = dir.filePath("frames");
+        QVERIFY(changePreferences(w, [&](QDialog *d) {
+            d->findChild<QSpinBox *>("Imagewidth")->setValue(160);
+            d->findChild<QSpinBox *>("Imageheight")->setValue(120);
+            d->findChild<QDoubleSpinBox *>("Recordingframespersimulatedsecond")->setValue(30);
+            d->findChild<QLineEdit *>("Framesfolder")->setText(frames);
+        }));
+        QVERIFY(setTimeLimit(w, 0.1));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 0.1; }, 10000));
+        QVERIFY(trigger(w, "Record Frames"));
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 20000));
         QVERIFY(QTest::qWaitFor([&] { return w.recordedFrames() == 4; }, 20000));
-        w.stopRecording();
-        const QStringList files = QDir(dir.filePath("frames")).entryList({"*.png"});
+        QVERIFY(trigger(w, "Record Frames"));
+        const QStringList files = QDir(frames).entryList({"*.png"});
         QCOMPARE(files.size(), 4);
         QCOMPARE(QImage(dir.filePath("frames/frame000003.png")).size(), QSize(160, 120));
-        w.applyPreferences(Preferences());
+        QVERIFY(changePreferences(w, [](QDialog *d) {
+            QTest::mouseClick(
+                d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::RestoreDefaults),
+                Qt::LeftButton);
+        }));
+        QVERIFY(setTimeLimit(w, 0));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 3; }, 10000));
     }
 
-    // Record Movie streams the frames to ffmpeg when it is installed, and says how to get it
+    // Record Movie… streams the frames to ffmpeg when it is installed, and says how to get it
     // when it is not.
     void recordMovie()
     {
         MainWindow &w = *m_window;
         QTemporaryDir dir;
         const QString path = dir.filePath("run.mp4");
+        const FileNamePrompts real = fileNamePrompts();
+        fileNamePrompts().saveFileName = [path](QWidget *, const QString &, const QString &,
+                                                const QString &) { return path; };
         if (render::MovieWriter::findFfmpeg().empty()) {
-            QTimer::singleShot(500, [] {
-                if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
-                    box->accept();
-            });
-            QVERIFY(!w.startMovie(path));
+            QString said;
+            auto answered = answerQuestion(QMessageBox::Ok, &said);
+            QVERIFY(trigger(w, "Record Movie…"));
+            fileNamePrompts() = real;
+            QVERIFY(*answered);
+            QVERIFY(said.contains("ffmpeg"));
+            QVERIFY(!findAction(w, "Record Movie…")->isChecked());
             return;
         }
-        Preferences p = w.preferences();
-        p.imageWidth = 160;
-        p.imageHeight = 120;
-        w.applyPreferences(p);
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        QVERIFY(w.startMovie(path));
-        w.stepSimulation(1000);
-        QVERIFY(waitForSteps(w, 1000));
+        QVERIFY(changePreferences(w, [&](QDialog *d) {
+            d->findChild<QSpinBox *>("Imagewidth")->setValue(160);
+            d->findChild<QSpinBox *>("Imageheight")->setValue(120);
+        }));
+        QVERIFY(setTimeLimit(w, 0.1));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 0.1; }, 10000));
+        QVERIFY(trigger(w, "Record Movie…"));
+        fileNamePrompts() = real;
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 20000));
         QVERIFY(QTest::qWaitFor([&] { return w.recordedFrames() == 4; }, 20000));
-        w.stopRecording();
+        QVERIFY(trigger(w, "Record Movie…"));
         QVERIFY2(QTest::qWaitFor([&] { return QFile::exists(path); }, 20000),
                  qPrintable(w.statusBar()->currentMessage()));
         QVERIFY(QFileInfo(path).size() > 0);
         QVERIFY(!QFile::exists(dir.filePath("run.partial.mp4")));
-        w.applyPreferences(Preferences());
+        QVERIFY(changePreferences(w, [](QDialog *d) {
+            QTest::mouseClick(
+                d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::RestoreDefaults),
+                Qt::LeftButton);
+        }));
+        QVERIFY(setTimeLimit(w, 0));
+        QVERIFY(trigger(w, "Restart"));
+        QVERIFY(QTest::qWaitFor([&] { return w.modelInfo().timeLimit == 3; }, 10000));
     }
 
-    // The GUI's snapshot is the viewport's picture; the model state saves and reopens.
+    // Snapshot… writes the viewport's picture beside the model (SnapshotNNNNN.png, one more
+    // than the highest); Save Model State As… writes a model that opens again.
     void snapshotAndModelState()
     {
         MainWindow &w = *m_window;
         QTemporaryDir dir;
-        QVERIFY(w.snapshot(dir.filePath("snap.png")));
-        const QImage saved(dir.filePath("snap.png"));
+        QVERIFY(openAndWait(w, copyOf(dir, kExample, "snapped.xml")));
+        QVERIFY(trigger(w, "Snapshot…"));
+        QVERIFY(QFile::exists(dir.filePath("Snapshot00000.png")));
+        QVERIFY(trigger(w, "Snapshot…"));
+        const QImage saved(dir.filePath("Snapshot00001.png"));
         QCOMPARE(saved.size(), w.viewport()->grabFramebuffer().size());
-        w.stepSimulation(500);
-        QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 20000));
-        QCOMPARE(w.saveModelState(dir.filePath("state.xml"), false), QString());
-        QVERIFY(openAndWait(w, dir.filePath("state.xml")));
+        QVERIFY(trigger(w, "Step Frame"));
+        QVERIFY(waitForSteps(w, 100));
+        const FileNamePrompts real = fileNamePrompts();
+        const QString state = dir.filePath("state.xml");
+        fileNamePrompts().saveFileName = [state](QWidget *, const QString &, const QString &,
+                                                 const QString &) { return state; };
+        QVERIFY(trigger(w, "Save Model State As…"));
+        fileNamePrompts() = real;
+        QVERIFY(openAndWait(w, state));
         QVERIFY(openAndWait(w, kExample));
     }
 
@@ -661,7 +661,9 @@ private slots:
     void viewportMatchesOffscreen()
     {
         MainWindow &w = *m_window;
-        w.stepSimulation(500);
+        const long long before = w.lastStatus().steps;
+        QVERIFY(trigger(w, "Step Frame"));
+        QVERIFY(waitForSteps(w, before + 100));
         QTest::qWait(300);
         Viewport *v = w.viewport();
         const QImage onScreen = v->grabFramebuffer().convertToFormat(QImage::Format_RGB888);
@@ -671,8 +673,8 @@ private slots:
         const QImage drawn = offscreen->render(*v->currentScene(), v->drawnCamera(), v->style(),
                                                onScreen.width(), onScreen.height(), &error);
         QVERIFY2(!drawn.isNull(), error.c_str());
-        const long long differing = test::differingPixels(onScreen, drawn);
-        QVERIFY2(differing <= test::allowedDifferingPixels(onScreen),
+        const long long differing = gaitsym::test::differingPixels(onScreen, drawn);
+        QVERIFY2(differing <= gaitsym::test::allowedDifferingPixels(onScreen),
                  qPrintable(QString("%1 of %2 pixels differ")
                                 .arg(differing)
                                 .arg(onScreen.width() * onScreen.height())));
@@ -825,64 +827,9 @@ private slots:
         QCOMPARE(box->itemText(0), QString("(none)"));
         QCOMPARE(w.lastStatus().quantities.size(), q.size());
     }
-
-    // Pelvis Z chosen, then stepping: one point per snapshot received, the last one at the
-    // last status's time with the Pelvis's Z in the last scene; the axes hold every point.
-    // Another quantity, or a restart, clears the plot.
-    void plotGetsAPointPerSnapshot()
-    {
-        MainWindow &w = *m_window;
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        QTest::qWait(100);
-        PlotDock *plot = w.plotDock();
-        QComboBox *box = plot->quantityBox();
-        box->setCurrentIndex(box->findText("Pelvis Z (m)"));
-        QCOMPARE(box->currentText(), QString("Pelvis Z (m)"));
-        QCOMPARE(plot->series()->count(), 0);
-        const long long frames = w.framesReceived();
-        for (int i = 1; i <= 4; ++i) {
-            w.stepSimulation(250);
-            QVERIFY(waitForSteps(w, 250 * i));
-        }
-        QTest::qWait(100);
-        const long long received = w.framesReceived() - frames;
-        QVERIFY(received >= 4);
-        QCOMPARE(qsizetype(plot->series()->count()), qsizetype(received));
-        const QPointF last = plot->series()->at(plot->series()->count() - 1);
-        QCOMPARE(last.x(), w.lastStatus().time);
-        const auto scene = w.viewport()->currentScene();
-        const scene::Body *pelvis = nullptr;
-        for (const auto &b : scene->bodies)
-            if (b.id == "Pelvis")
-                pelvis = &b;
-        QVERIFY(pelvis);
-        QCOMPARE(last.y(), pelvis->pose.position.z());
-        for (const QPointF &p : plot->series()->points()) {
-            QVERIFY(p.x() >= plot->timeAxis()->min() && p.x() <= plot->timeAxis()->max());
-            QVERIFY(p.y() >= plot->valueAxis()->min() && p.y() <= plot->valueAxis()->max());
-        }
-        QVERIFY(plot->timeAxis()->max() == w.lastStatus().time);
-
-        // Fitness: cleared, then a point per snapshot again, the last the status's fitness.
-        box->setCurrentIndex(box->findText("Fitness"));
-        QCOMPARE(plot->series()->count(), 0);
-        const long long before = w.framesReceived();
-        w.stepSimulation(100);
-        QVERIFY(waitForSteps(w, 1100));
-        QTest::qWait(100);
-        QCOMPARE(qsizetype(plot->series()->count()), qsizetype(w.framesReceived() - before));
-        QCOMPARE(plot->series()->at(plot->series()->count() - 1).y(), w.lastStatus().fitness);
-
-        // A restart starts the plot again from the snapshot at t = 0, keeping the choice.
-        w.restartSimulation();
-        QVERIFY(waitForSteps(w, 0));
-        QTest::qWait(100);
-        QCOMPARE(box->currentText(), QString("Fitness"));
-        QCOMPARE(plot->series()->count(), 1);
-        QCOMPARE(plot->series()->at(0).x(), 0.0);
-    }
 };
+
+int runWindowTests(int argc, char **argv); // tst_window.cpp
 
 int main(int argc, char **argv)
 {
@@ -895,8 +842,10 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName("GaitSymTest");
     QApplication::setApplicationName("tst_gui");
     registerMetaTypes();
+    installModalWatchdog();
     TestGui test;
-    return QTest::qExec(&test, argc, argv);
+    const int gui = QTest::qExec(&test, argc, argv);
+    return runWindowTests(argc, argv) | gui;
 }
 
 #include "tst_gui.moc"
