@@ -1,6 +1,8 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "config/Corrections.h"
+
 #include "EditorPanel.h"
 #include "ModelEditor.h"
 #include "MovieWriter.h"
@@ -11,6 +13,7 @@
 #include <assimp/version.h>
 
 #include <QAction>
+#include <algorithm>
 #include <QApplication>
 #include <QClipboard>
 #include <QCloseEvent>
@@ -612,16 +615,18 @@ void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &it
     }
     if (kind != LoadKind::Restart)
         addRecent(m_file);
-    QString headline = QString("Loaded %1: %2 bodies, %3 warning(s)")
-                           .arg(m_file)
-                           .arg(info.bodies.size())
-                           .arg(items.size());
+    const qsizetype notes =
+        std::count_if(items.begin(), items.end(), [](const DiagnosticItem &d) { return d.note; });
+    // The counts and the corrections in force (none: GaitSym 2014's numbers).
+    const QString counts = QString("%1 bodies, %2 warning(s), %3 note(s); corrections: %4")
+                               .arg(info.bodies.size())
+                               .arg(items.size() - notes)
+                               .arg(notes)
+                               .arg(info.corrections);
+    QString headline = QString("Loaded %1: %2").arg(m_file, counts);
     if (kind == LoadKind::Apply && m_document->isModified())
-        headline = QString("Applied the editor's unsaved text of %1 (the file is unchanged): %2 "
-                           "bodies, %3 warning(s)")
-                       .arg(QFileInfo(m_file).fileName())
-                       .arg(info.bodies.size())
-                       .arg(items.size());
+        headline = QString("Applied the editor's unsaved text of %1 (the file is unchanged): %2")
+                       .arg(QFileInfo(m_file).fileName(), counts);
     showDiagnostics(items, headline);
     // Another model starts with its own TrackBodyID; the same one keeps the user's choice.
     if (!sameFile || kind == LoadKind::Open)
@@ -691,7 +696,9 @@ void MainWindow::showDiagnostics(const QList<DiagnosticItem> &items, const QStri
         auto *item = new QListWidgetItem(d.text, m_status);
         item->setData(Qt::UserRole, d.file);
         item->setData(Qt::UserRole + 1, d.line);
-        item->setForeground(d.error ? QColor(170, 0, 0) : QColor(140, 90, 0));
+        item->setForeground(d.error  ? QColor(170, 0, 0)
+                            : d.note ? QColor(40, 80, 140)
+                                     : QColor(140, 90, 0));
     }
 }
 
@@ -900,12 +907,14 @@ void MainWindow::newFromGeometry(const QStringList &meshFiles)
           ContactSurfaceLayer="0.001" DistanceTravelledBodyID="Body0" ERP="0.2"
           FitnessType="DistanceTravelled" GravityVector="0.0 0.0 -9.81"
           IntegrationStepSize="1e-4" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
-          TimeLimit="3"/>
+          TimeLimit="3" Corrections="%2"/>
   <INTERFACE TrackBodyID="Body0"/>
   <ENVIRONMENT Plane="0 0 1 0"/>
 %1</GAITSYMODE>
 )xml")
-                             .arg(bodies);
+                             // Today's corrections by name, so one added later does not change
+                             // the model.
+                             .arg(bodies, QString::fromStdString(CorrectionSet::all().text()));
     // Like GaitSym 2014, the model is not saved for the user: it lives in a temporary folder
     // until File ▸ Save As writes it where the user wants it.
     if (m_newModelFolder.isEmpty() || !QFileInfo(m_newModelFolder).isDir()) {

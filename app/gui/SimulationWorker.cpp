@@ -23,6 +23,7 @@ QList<DiagnosticItem> toItems(const DiagnosticList &list)
         item.file = QString::fromStdString(d.location.file);
         item.line = d.location.line;
         item.error = d.severity == Severity::Error;
+        item.note = d.severity == Severity::Note;
         items.push_back(item);
     }
     return items;
@@ -127,6 +128,7 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
 
     ModelInfo info;
     info.fileName = QString::fromStdString(m_description.fileName);
+    info.corrections = QString::fromStdString(m_description.corrections.displayText());
     for (const auto &b : m_sim->bodies())
         info.bodies.push_back(QString::fromStdString(b->id()));
     auto addIds = [&](const auto &list) {

@@ -29,6 +29,7 @@ struct DiagnosticItem {
     QString file;
     int line = 0;
     bool error = false;
+    bool note = false; // something to know, not a problem (a GaitSym 2014 computation in force)
 };
 
 struct RunStatus {
@@ -53,6 +54,7 @@ struct ModelInfo {
     QStringList bodies;   // IDs, alphabetical
     QStringList dumpable; // element IDs that -on accepts
     QString trackBody;    // INTERFACE TrackBodyID
+    QString corrections;  // the corrections in force, by name ("none" for GaitSym 2014's numbers)
     double stepSize = 0, timeLimit = 0;
     // Names of what RunStatus::quantities holds (fitness, time, energies, body positions,
     // hinge angles, muscle tensions and activations).

@@ -485,6 +485,15 @@ private slots:
         QCOMPARE(w.modelInfo().bodies, QStringList({"Body0", "Body1"}));
         QVERIFY(w.viewport()->currentScene()->bodies.at(0).mesh);
         QVERIFY(w.currentFile().endsWith("/left.xml"));
+        // The model names today's corrections one by one; the status window says so.
+        QVERIFY2(w.editor()->toPlainText().contains(
+                     "Corrections=\"mac-start-fibre mac-pmech-sign mae-first-step ugm-heat "
+                     "pid-restart pid-target-interpolated wrap-reaction mac-serial-strain "
+                     "global-first\""),
+                 qPrintable(w.editor()->toPlainText()));
+        QVERIFY2(w.statusList()->item(0)->text().contains(
+                     "corrections: mac-start-fibre, mac-pmech-sign, mae-first-step"),
+                 qPrintable(w.statusList()->item(0)->text()));
         QVERIFY(trigger(w, "Step Frame"));
         QVERIFY(waitForSteps(w, 100));
         QVERIFY(openAndWait(w, kExample));

@@ -1052,6 +1052,41 @@ private slots:
         QVERIFY2(shown > 0 && shown <= frames, qPrintable(fps->text()));
         QVERIFY(QTest::qWaitFor([&] { return fps->text().isEmpty(); }, 2000));
     }
+
+    // The status window names the corrections in force and lists notes apart: a model without
+    // Corrections (GaitSym 2014's numbers) with a cylinder wrap gets the wrap-reaction note.
+    void statusWindowShowsTheCorrectionsAndNotes()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        QFile f(dir.filePath("wrap.xml"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"xml(<?xml version="1.0"?>
+<GAITSYMODE>
+<IOCONTROL OldStyleInputs="false"/>
+<GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-4" ERP="0.2" CFM="1e-10"
+ ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false"
+ BMR="0" TimeLimit="1" DistanceTravelledBodyID="Arm" FitnessType="DistanceTravelled"/>
+<BODY ID="Arm" Mass="1" MOI="0.01 0.01 0.01 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
+ LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<MUSCLE ID="Wrap" Type="MinettiAlexander" Strap="CylinderWrap" OriginBodyID="World"
+ Origin="World -0.3 0 1.2" InsertionBodyID="Arm" Insertion="Arm 0.3 0 0" CylinderBodyID="World"
+ CylinderPosition="World 0 -0.2 1" CylinderRadius="0.1" CylinderAxis="World 1 0 0" PCA="0.001"
+ FibreLength="0.1" ForcePerUnitArea="300000" VMaxFactor="10" ActivationK="0.17"/>
+</GAITSYMODE>
+)xml");
+        f.close();
+        QVERIFY(openAndWait(w, f.fileName()));
+        const QString headline = w.statusList()->item(0)->text();
+        QVERIFY2(headline.contains("1 bodies, 0 warning(s), 1 note(s); corrections: none"),
+                 qPrintable(headline));
+        QCOMPARE(w.statusList()->count(), 2);
+        QVERIFY2(w.statusList()->item(1)->text().contains(
+                     "wrap.xml:9:1: note: MUSCLE \"Wrap\": GaitSym 2014's computation is used"),
+                 qPrintable(w.statusList()->item(1)->text()));
+        QVERIFY(openAndWait(w, kExample));
+        QVERIFY(w.statusList()->item(0)->text().contains("0 note(s); corrections: mac-start-fibre"));
+    }
 };
 
 int runWindowTests(int argc, char **argv)
