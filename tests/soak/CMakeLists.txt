@@ -5,4 +5,6 @@ target_link_libraries(tst_soak PRIVATE simcore_meshes Qt6::Test)
 target_compile_definitions(tst_soak PRIVATE GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"
                                             GAITSYM_SANITIZED=$<BOOL:${GAITSYM_SANITIZE}>)
 add_test(NAME soak_chimpanzee COMMAND tst_soak)
-set_tests_properties(soak_chimpanzee PROPERTIES LABELS "slow;soak" TIMEOUT 1200)
+# In the sanitizer build the 200,001 steps take over Qt Test's default five minutes per function.
+set_tests_properties(soak_chimpanzee PROPERTIES LABELS "slow;soak" TIMEOUT 1200
+    ENVIRONMENT "QTEST_FUNCTION_TIMEOUT=1100000")
