@@ -156,6 +156,36 @@ inline bool openThroughMenu(MainWindow &w, const QString &path)
     return triggered;
 }
 
+// Starts a load (open, reload, apply, restart) and waits for its answer: true when it loaded, or
+// failed when a failure is expected. Earlier loads are answered first, so that their answers
+// are not taken for this one's.
+template <typename Start>
+bool waitForLoad(MainWindow &w, Start start, bool expectSuccess)
+{
+    if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
+        return false;
+    const int loads = w.loadsCompleted(), fails = w.loadsFailed();
+    if (!start())
+        return false;
+    const bool done = QTest::qWaitFor(
+        [&] {
+            return w.loadsPending() == 0 &&
+                   (w.loadsCompleted() > loads || w.loadsFailed() > fails);
+        },
+        30000);
+    return done && (w.loadsCompleted() > loads) == expectSuccess;
+}
+
+inline bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
+{
+    return waitForLoad(w, [&] { return openThroughMenu(w, path); }, expectSuccess);
+}
+
+inline bool triggerAndWaitForLoad(MainWindow &w, const QString &action, bool expectSuccess = true)
+{
+    return waitForLoad(w, [&] { return trigger(w, action); }, expectSuccess);
+}
+
 // Simulation ▸ Time Limit… answered with this many seconds (0: the model's own).
 inline bool setTimeLimit(MainWindow &w, double seconds)
 {

@@ -113,23 +113,6 @@ class TestGui : public QObject {
 
     std::unique_ptr<MainWindow> m_window;
 
-    bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
-    {
-        // Earlier loads answered first, so that their answers are not taken for this one's.
-        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
-            return false;
-        const int loads = w.loadsCompleted(), fails = w.loadsFailed();
-        if (!openThroughMenu(w, path))
-            return false;
-        const bool done = QTest::qWaitFor(
-            [&] {
-                return w.loadsPending() == 0 &&
-                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
-            },
-            30000);
-        return done && (w.loadsCompleted() > loads) == expectSuccess;
-    }
-
     bool waitForSteps(MainWindow &w, long long steps)
     {
         (void)QTest::qWaitFor(

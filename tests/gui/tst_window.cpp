@@ -140,40 +140,6 @@ class TestWindow : public QObject {
     std::unique_ptr<MainWindow> m_window;
     FileNamePrompts m_realPrompts;
 
-    bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
-    {
-        // Earlier loads answered first, so that their answers are not taken for this one's.
-        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
-            return false;
-        const int loads = w.loadsCompleted(), fails = w.loadsFailed();
-        if (!openThroughMenu(w, path))
-            return false;
-        const bool done = QTest::qWaitFor(
-            [&] {
-                return w.loadsPending() == 0 &&
-                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
-            },
-            30000);
-        return done && (w.loadsCompleted() > loads) == expectSuccess;
-    }
-
-    // Triggers an action and waits for the load (open, reload, apply, restart) it starts.
-    bool triggerAndWaitForLoad(MainWindow &w, const QString &action, bool expectSuccess = true)
-    {
-        if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
-            return false;
-        const int loads = w.loadsCompleted(), fails = w.loadsFailed();
-        if (!trigger(w, action))
-            return false;
-        const bool done = QTest::qWaitFor(
-            [&] {
-                return w.loadsPending() == 0 &&
-                       (w.loadsCompleted() > loads || w.loadsFailed() > fails);
-            },
-            30000);
-        return done && (w.loadsCompleted() > loads) == expectSuccess;
-    }
-
     bool waitUntilEnded(MainWindow &w, int ms = 60000)
     {
         return QTest::qWaitFor([&] { return w.lastStatus().ended && !w.lastStatus().running; }, ms);
