@@ -50,6 +50,16 @@ CylinderWrapStrap::CylinderWrapStrap(std::string id, StrapAttachment origin,
     m_forcePoints.resize(m_reaction == Reaction::OnAxis ? 3 : 4);
 }
 
+// The path that misses the cylinder: the straight line from o to i.
+void CylinderWrapStrap::straightLine(const Eigen::Vector3d &o, const Eigen::Vector3d &i, Wrap &out)
+{
+    const Eigen::Vector3d line = i - o;
+    out.length = line.norm();
+    out.originDirection = line / out.length;
+    out.insertionDirection = -out.originDirection;
+    out.arc = 0;
+}
+
 bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i, double r,
                              Wrap &out)
 {
@@ -73,11 +83,7 @@ bool CylinderWrapStrap::wrap(const Eigen::Vector3d &o, const Eigen::Vector3d &i,
     const double rho =
         cross < 0 || (cross == 0 && dot >= 0) ? 0 : std::atan2(std::abs(cross), dot);
     if (rho < 1e-10) {
-        const Eigen::Vector3d line = i - o;
-        out.length = line.norm();
-        out.originDirection = line / out.length;
-        out.insertionDirection = -out.originDirection;
-        out.arc = 0;
+        straightLine(o, i, out);
         return true;
     }
     const double c = r * rho;
@@ -112,11 +118,7 @@ bool CylinderWrapStrap::wrapByAngles(const Eigen::Vector3d &o, const Eigen::Vect
     while (rho > 2 * M_PI)
         rho -= 2 * M_PI;
     if (rho > M_PI || rho < 1e-10) {
-        const Eigen::Vector3d line = i - o;
-        out.length = line.norm();
-        out.originDirection = line / out.length;
-        out.insertionDirection = -out.originDirection;
-        out.arc = 0;
+        straightLine(o, i, out);
         return true;
     }
     const double c = r * rho;

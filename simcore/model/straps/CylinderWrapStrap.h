@@ -40,6 +40,7 @@ protected:
     double computeGeometry() override;
 
 private:
+    static void straightLine(const Eigen::Vector3d &o, const Eigen::Vector3d &i, Wrap &out);
     double computeAsGaitSym2014();
     double computeWithTangentReaction();
     void cylinderAtRest(const Eigen::Vector3d &centre);
