@@ -141,6 +141,29 @@ void CylinderWrapStrap::cylinderAtRest(const Eigen::Vector3d &centre)
         m_forcePoints[k] = {m_cylinderBody, centre, Eigen::Vector3d::Zero()};
 }
 
+double CylinderWrapStrap::endInside(const Eigen::Vector3d &oWorld, const Eigen::Vector3d &iWorld,
+                                    const Eigen::Vector3d &centre)
+{
+    // An end inside the cylinder: no force, the length is kept.
+    m_wrapping = false;
+    m_forcePoints[0] = {m_origin.body, oWorld, Eigen::Vector3d::Zero()};
+    m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
+    cylinderAtRest(centre);
+    return m_lastLength;
+}
+
+void CylinderWrapStrap::keepArc(const Eigen::Matrix3d &frame, const Eigen::Vector3d &centre,
+                                const Wrap &w)
+{
+    // What path() needs to draw the arc: the cylinder frame in the world and the arc in it.
+    m_frame = frame;
+    m_frameCentre = centre;
+    m_t1 = w.t1;
+    m_arc = w.arc;
+    m_z1 = w.t1.z();
+    m_z2 = w.t2.z();
+}
+
 double CylinderWrapStrap::computeGeometry()
 {
     return m_reaction == Reaction::OnAxis ? computeAsGaitSym2014() : computeWithTangentReaction();
@@ -170,12 +193,7 @@ double CylinderWrapStrap::computeAsGaitSym2014()
     };
     Wrap w;
     if (!wrapByAngles(toCylinder(oWorld), toCylinder(iWorld), std::abs(m_radius), w)) {
-        // An end inside the cylinder: no force, the length is kept.
-        m_wrapping = false;
-        m_forcePoints[0] = {m_origin.body, oWorld, Eigen::Vector3d::Zero()};
-        m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
-        cylinderAtRest(centre);
-        return m_lastLength;
+        return endInside(oWorld, iWorld, centre);
     }
     m_wrapping = w.arc > 0;
     m_lastLength = w.length;
@@ -191,13 +209,9 @@ double CylinderWrapStrap::computeAsGaitSym2014()
     m_forcePoints[2] = {m_cylinderBody, Eigen::Vector3d(centre + toWorldDirection(onAxis)),
                         -(uo + ui)};
     // The drawn arc, in the mirrored frame's terms.
-    m_frame = q.toRotationMatrix();
-    m_frame.col(1) *= mirror;
-    m_frameCentre = centre;
-    m_t1 = w.t1;
-    m_arc = w.arc;
-    m_z1 = w.t1.z();
-    m_z2 = w.t2.z();
+    Eigen::Matrix3d frame = q.toRotationMatrix();
+    frame.col(1) *= mirror;
+    keepArc(frame, centre, w);
     return w.length;
 }
 
@@ -219,12 +233,7 @@ double CylinderWrapStrap::computeWithTangentReaction()
     const Eigen::Vector3d i = fromWorld(frame, iWorld - centre);
     Wrap w;
     if (!wrap(o, i, std::abs(m_radius), w)) {
-        // An end inside the cylinder: no force, the length is kept.
-        m_wrapping = false;
-        m_forcePoints[0] = {m_origin.body, oWorld, Eigen::Vector3d::Zero()};
-        m_forcePoints[1] = {m_insertion.body, iWorld, Eigen::Vector3d::Zero()};
-        cylinderAtRest(centre);
-        return m_lastLength;
+        return endInside(oWorld, iWorld, centre);
     }
     m_wrapping = w.arc > 0;
     m_lastLength = w.length;
@@ -241,12 +250,7 @@ double CylinderWrapStrap::computeWithTangentReaction()
     m_forcePoints[1] = {m_insertion.body, iWorld, ui};
     m_forcePoints[2] = {m_cylinderBody, Eigen::Vector3d(centre + toWorld(frame, w.t1)), -uo};
     m_forcePoints[3] = {m_cylinderBody, Eigen::Vector3d(centre + toWorld(frame, w.t2)), -ui};
-    m_frame = frame;
-    m_frameCentre = centre;
-    m_t1 = w.t1;
-    m_arc = w.arc;
-    m_z1 = w.t1.z();
-    m_z2 = w.t2.z();
+    keepArc(frame, centre, w);
     return w.length;
 }
 

@@ -44,6 +44,9 @@ private:
     double computeAsGaitSym2014();
     double computeWithTangentReaction();
     void cylinderAtRest(const Eigen::Vector3d &centre);
+    double endInside(const Eigen::Vector3d &oWorld, const Eigen::Vector3d &iWorld,
+                     const Eigen::Vector3d &centre);
+    void keepArc(const Eigen::Matrix3d &frame, const Eigen::Vector3d &centre, const Wrap &w);
 
     StrapAttachment m_origin, m_insertion;
     Body *m_cylinderBody;
