@@ -52,6 +52,7 @@ add_library(simcore STATIC
     model/straps/Strap.cpp
     model/straps/TwoCylinderWrapStrap.cpp
     io/DumpFile.cpp
+    io/OutputPaths.cpp
     io/RuntimeModule.cpp
     io/ModelStateWriter.cpp
     mesh/MassProperties.cpp

@@ -113,8 +113,8 @@ Options kept from GaitSym 2014:
   -q,  --quiet                       print nothing
   -h,  --help                        this help
        --version                     program and library versions
-GLOBAL's output settings override -M, -t, -T, -U, -K, -J as in GaitSym 2014; -ST is applied after
-loading. Window, camera, network and warehouse options of GaitSym 2014 are accepted and
+GLOBAL's output settings override -t, -T, -U and -J as in GaitSym 2014, but the file names
+given here (-M, -K) win over GLOBAL's; -ST is applied after loading. Window, camera, network and warehouse options of GaitSym 2014 are accepted and
 ignored with a warning (see docs/cli.md); -W, -f and -D set the pictures' camera.
 
 Options new in this version:
@@ -124,6 +124,10 @@ Options new in this version:
                             GLOBAL Corrections: none (the default: GaitSym 2014's numbers),
                             all, or names separated by commas or spaces (docs/compatibility.md)
   --output-dir DIR          write dumps, the model state and the score into DIR
+  --allow-model-paths       let the model file name files to write (GLOBAL
+                            OutputModelStateFilename, OutputKinematicsFile) outside the
+                            output folder: absolute, through .. or through symbolic links.
+                            Without it such a model is refused before it runs
   --continue-time           start at the model state's STATE SimulationTime
   --summary FILE.json       write a machine-readable summary of the run
   --max-file-size BYTES     largest model file read (default 268435456)
@@ -273,6 +277,7 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             if (!take("file"))
                 return fail(a + " needs a file name");
             o.modelState.fileName = value;
+            o.modelStateNamedByUser = true;
         } else if (is("-t", "--outputModelStateAtTime")) {
             if (!take("t") || !number(o.modelState.atTime))
                 return fail(a + " needs a time in seconds");
@@ -425,6 +430,8 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             if (!take("t") || !number(v) || v < 0)
                 return fail(a + " needs a tolerance (0 or more)");
             o.sanityTolerance = v;
+        } else if (a == "--allow-model-paths") {
+            o.allowModelPaths = true;
         } else if (a == "--output-dir") {
             if (!take("folder"))
                 return fail(a + " needs a folder");

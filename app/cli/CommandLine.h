@@ -35,6 +35,8 @@ struct CommandLineOptions {
     double runTimeLimit = 0;
     std::optional<double> simulationTimeLimit;
     ModelStateSettings modelState;
+    bool modelStateNamedByUser = false; // -M given: its name wins over GLOBAL's
+    bool allowModelPaths = false;       // --allow-model-paths
     bool newStyleInputs = false;
     bool quiet = false;
     bool check = false;

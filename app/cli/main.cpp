@@ -260,12 +260,6 @@ int main(int argc, char **argv)
             std::cerr << "gaitsym: running the bundled example " << o.configFile
                       << " (give a model with -c FILE)\n";
     }
-    if (!o.outputDirectory.empty() && !QDir().mkpath(QString::fromStdString(o.outputDirectory))) {
-        std::cerr << "gaitsym: error: cannot create the output folder " << o.outputDirectory
-                  << "\n";
-        return 1;
-    }
-
     ParseOptions parseOptions;
     parseOptions.limits = o.limits;
     parseOptions.meshLimits = o.meshLimits;
@@ -307,6 +301,22 @@ int main(int argc, char **argv)
     }
     simOptions.outputDirectory = o.outputDirectory;
     simOptions.modelState = o.modelState;
+    simOptions.modelStateNamedByUser = o.modelStateNamedByUser;
+    simOptions.allowModelPaths = o.allowModelPaths;
+    // A model that names files outside the output folder is refused before any file or folder
+    // is made.
+    const DiagnosticList outputs = modelOutputDiagnostics(model, simOptions);
+    if (outputs.hasErrors()) {
+        std::cerr << outputs.formatAll() << "gaitsym: " << o.configFile
+                  << ": the model names files to write outside the output folder; it was not "
+                     "run\n";
+        return 1;
+    }
+    if (!o.outputDirectory.empty() && !QDir().mkpath(QString::fromStdString(o.outputDirectory))) {
+        std::cerr << "gaitsym: error: cannot create the output folder " << o.outputDirectory
+                  << "\n";
+        return 1;
+    }
     simOptions.simulationTimeLimit = o.simulationTimeLimit;
     simOptions.continueTime = o.continueTime;
     std::unique_ptr<Simulation> sim;
@@ -324,10 +334,12 @@ int main(int argc, char **argv)
         return 1;
     }
     if (o.check) {
+        std::cerr << outputs.formatAll();
         std::cout << o.configFile << ": OK: " << model.bodies.size() << " bodies, "
                   << model.joints.size() << " joints, " << model.geoms.size() << " geoms, "
                   << model.reporters.size() << " reporters; " << model.diagnostics.warningCount()
-                  << " warning(s), " << model.diagnostics.noteCount() << " note(s); corrections: "
+                  << " warning(s), " << model.diagnostics.noteCount() + outputs.noteCount()
+                  << " note(s); corrections: "
                   << model.corrections.displayText() << "\n";
         return 0;
     }
@@ -340,7 +352,7 @@ int main(int argc, char **argv)
         if (!dumped.insert(name).second)
             continue;
         std::string error;
-        if (sim->enableDump(name, &error).empty())
+        if (sim->enableDump(name, &error).empty() && error.empty())
             std::cerr << "gaitsym: warning: -on " << name
                       << ": no element that can be dumped has this ID\n";
         if (!error.empty()) {

@@ -1027,6 +1027,7 @@ void MainWindow::recordToggled(bool on)
 void MainWindow::setDumps(const QStringList &ids, const QString &folder)
 {
     m_dumpIds = ids;
+    m_dumpFolder = folder;
     QMetaObject::invokeMethod(m_worker, "setDumps", Qt::QueuedConnection, Q_ARG(QStringList, ids),
                               Q_ARG(QString, folder));
     restartSimulation();
@@ -1045,8 +1046,11 @@ void MainWindow::outputDialog()
         item->setCheckState(m_dumpIds.contains(id) ? Qt::Checked : Qt::Unchecked);
     }
     v->addWidget(list);
-    auto *folder = new QLineEdit(QFileInfo(m_file).absolutePath(), &dialog);
-    v->addWidget(new QLabel("Folder:"));
+    auto *folder = new QLineEdit(m_dumpFolder.isEmpty() ? QFileInfo(m_file).absolutePath()
+                                                         : m_dumpFolder,
+                                 &dialog);
+    v->addWidget(new QLabel("Folder for the dump files and the files the model itself names "
+                            "(model state, kinematics):"));
     v->addWidget(folder);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
     v->addWidget(buttons);

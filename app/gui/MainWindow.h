@@ -197,6 +197,7 @@ private:
     Preferences m_preferences;
     QAction *m_recordAction = nullptr;
     QStringList m_dumpIds;
+    QString m_dumpFolder; // Output Selection's folder (empty: the model file's folder)
     QString m_newModelFolder;
     PlotDock *m_plot = nullptr;
     ViewControl *m_viewControl = nullptr;

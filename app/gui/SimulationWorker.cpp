@@ -93,7 +93,12 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
     SimulationOptions options;
     if (m_timeLimitOverride > 0)
         options.simulationTimeLimit = m_timeLimitOverride;
-    options.outputDirectory = m_dumpFolder.toStdString();
+    // Dumps and the files the model names go to the Output Selection folder, by default the
+    // model file's own folder; the files a model names may not leave it (io/OutputPaths.h).
+    QString folder = m_dumpFolder;
+    if (folder.isEmpty() && !description.fileName.empty())
+        folder = QFileInfo(QString::fromStdString(description.fileName)).absolutePath();
+    options.outputDirectory = folder.toStdString();
     try {
         sim = std::make_unique<Simulation>(description, options);
     } catch (const ModelError &e) {
@@ -110,6 +115,8 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
         if (!error.empty())
             items.push_back({QString::fromStdString("warning: " + error), QString(), 0, false});
     }
+    // What the model itself asks to write, and where (notes).
+    items += toItems(modelOutputDiagnostics(description, options));
     SceneBuilderOptions sceneOptions;
     sceneOptions.graphicsRoot = graphicsRoot.toStdString();
     auto builder = std::make_unique<SceneBuilder>(*sim, sceneOptions, &m_meshes);

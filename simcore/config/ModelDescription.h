@@ -51,6 +51,10 @@ struct GlobalDescription {
     bool hasOutputModelStateAtTime = false;
     bool hasOutputModelStateAtCycle = false;
     bool hasMungeModelState = false;
+    // Where the file names to write were given: a name that leaves the output folder is
+    // reported there (io/OutputPaths.h).
+    SourceLocation outputModelStateFilenameLocation;
+    SourceLocation outputKinematicsFileLocation;
 };
 
 struct BodyDescription {

@@ -116,6 +116,7 @@ void parseGlobal(ParseContext &ctx, ElementReader &r)
     if (auto v = r.text("OutputModelStateFilename", Need::Optional)) {
         g.outputModelStateFilename = trim(*v);
         g.hasOutputModelStateFilename = true;
+        g.outputModelStateFilenameLocation = r.where("OutputModelStateFilename");
     }
     if (auto v = r.number("OutputModelStateAtTime", Need::Optional)) {
         g.outputModelStateAtTime = *v;
@@ -133,8 +134,10 @@ void parseGlobal(ParseContext &ctx, ElementReader &r)
         g.abortAfterModelStateOutput = *v;
     if (auto v = r.boolean("YUp", Need::Optional))
         g.yUp = *v;
-    if (auto v = r.text("OutputKinematicsFile", Need::Optional))
+    if (auto v = r.text("OutputKinematicsFile", Need::Optional)) {
         g.outputKinematicsFile = trim(*v);
+        g.outputKinematicsFileLocation = r.where("OutputKinematicsFile");
+    }
     if (auto v = r.text("InputKinematicsFile", Need::Optional))
         g.inputKinematicsFile = trim(*v);
     // Warehouse stubs of GaitSym 2014: accepted, no effect.

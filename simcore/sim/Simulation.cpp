@@ -3,6 +3,8 @@
 // energies, dumps; then the end and abort checks.
 #include "Simulation.h"
 
+#include "io/OutputPaths.h"
+
 #include "config/StringGrammar.h"
 #include "model/joints/HingeJoint.h"
 #include "model/reporters/SwingClearanceAbortReporter.h"
@@ -66,6 +68,9 @@ Simulation::Simulation(const ModelDescription &description, const SimulationOpti
 {
     if (description.diagnostics.hasErrors())
         throw ModelError(description.diagnostics);
+    // Before anything is created: a refused model writes no file at all.
+    if (DiagnosticList refused = modelOutputDiagnostics(description, options); refused.hasErrors())
+        throw ModelError(std::move(refused));
     initialiseOde();
 
     m_world = dWorldCreate();
@@ -205,9 +210,10 @@ Simulation::Simulation(const ModelDescription &description, const SimulationOpti
               [](const Muscle *a, const Muscle *b) { return a->id() < b->id(); });
     m_fitnessBody = findBody(m_global.distanceTravelledBodyID);
 
-    // Command-line output settings apply unless GLOBAL gives its own (as in GaitSym 2014).
+    // Command-line output settings apply unless GLOBAL gives its own (as in GaitSym 2014), but
+    // for the file names: the user's -M and -K win (docs/compatibility.md).
     m_modelState = options.modelState;
-    if (m_global.hasOutputModelStateFilename)
+    if (m_global.hasOutputModelStateFilename && !options.modelStateNamedByUser)
         m_modelState.fileName = m_global.outputModelStateFilename;
     if (m_global.hasOutputModelStateAtTime)
         m_modelState.atTime = m_global.outputModelStateAtTime;
@@ -224,9 +230,9 @@ Simulation::Simulation(const ModelDescription &description, const SimulationOpti
     if (options.continueTime && description.stateSimulationTime)
         m_time = *description.stateSimulationTime;
 
-    // Kinematics output: GLOBAL OutputKinematicsFile overrides -K.
+    // Kinematics output: -K, or else GLOBAL OutputKinematicsFile.
     std::string kinematicsPath = options.kinematicsOutput;
-    if (!m_global.outputKinematicsFile.empty())
+    if (kinematicsPath.empty() && !m_global.outputKinematicsFile.empty())
         kinematicsPath = m_global.outputKinematicsFile;
     if (!kinematicsPath.empty()) {
         std::vector<const Body *> bodies;
@@ -289,11 +295,81 @@ Body *Simulation::findBody(const std::string &id) const
     return nullptr;
 }
 
+namespace {
+
+std::string pathInFolder(const std::string &folder, const std::string &fileName)
+{
+    if (folder.empty() || (!fileName.empty() && fileName[0] == '/'))
+        return fileName;
+    return folder + "/" + fileName;
+}
+
+std::string secondsText(double seconds)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6g", seconds);
+    return text;
+}
+
+} // namespace
+
 std::string Simulation::outputPath(const std::string &fileName) const
 {
-    if (m_options.outputDirectory.empty() || (!fileName.empty() && fileName[0] == '/'))
-        return fileName;
-    return m_options.outputDirectory + "/" + fileName;
+    return pathInFolder(m_options.outputDirectory, fileName);
+}
+
+std::vector<ModelNamedOutput> modelNamedOutputs(const ModelDescription &description,
+                                                const SimulationOptions &options)
+{
+    const GlobalDescription &g = description.global;
+    std::vector<ModelNamedOutput> outputs;
+    auto add = [&](const char *attribute, const std::string &fileName, std::string when,
+                   const SourceLocation &location) {
+        ModelNamedOutput o{attribute, fileName, pathInFolder(options.outputDirectory, fileName),
+                           std::move(when), location, {}};
+        if (!options.allowModelPaths)
+            o.problem = pathLeavesFolder(fileName, options.outputDirectory);
+        outputs.push_back(std::move(o));
+    };
+    if (g.hasOutputModelStateFilename && !g.outputModelStateFilename.empty() &&
+        !options.modelStateNamedByUser) {
+        // The times follow GaitSym 2014: GLOBAL's win over the command line's.
+        const double atTime = g.hasOutputModelStateAtTime ? g.outputModelStateAtTime
+                                                          : options.modelState.atTime;
+        const double atCycle = g.hasOutputModelStateAtCycle ? g.outputModelStateAtCycle
+                                                            : options.modelState.atCycle;
+        std::string when = atTime > 0    ? "at t = " + secondsText(atTime) + " s"
+                           : atCycle >= 0 ? "after " + secondsText(atCycle) + " cycle(s)"
+                                          : "when a time or cycle for it is given";
+        add("OutputModelStateFilename", g.outputModelStateFilename, std::move(when),
+            g.outputModelStateFilenameLocation);
+    }
+    if (!g.outputKinematicsFile.empty() && options.kinematicsOutput.empty())
+        add("OutputKinematicsFile", g.outputKinematicsFile, "before every step",
+            g.outputKinematicsFileLocation);
+    return outputs;
+}
+
+DiagnosticList modelOutputDiagnostics(const ModelDescription &description,
+                                      const SimulationOptions &options)
+{
+    DiagnosticList list;
+    for (const ModelNamedOutput &o : modelNamedOutputs(description, options)) {
+        if (o.problem.empty()) {
+            list.note(o.location, "GLOBAL", "", o.attribute,
+                      "this model asks to write " + o.fileName + " " + o.when + ", in " +
+                          resolvedFolder(options.outputDirectory));
+            continue;
+        }
+        const char *own = o.attribute == std::string("OutputKinematicsFile") ? "-K" : "-M";
+        list.error(o.location, "GLOBAL", "", o.attribute,
+                   "\"" + o.fileName + "\" " + o.problem +
+                       ": a model file may only name files inside the output folder " +
+                       resolvedFolder(options.outputDirectory) +
+                       " (--output-dir, or the working folder); give " + kAllowModelPathsOption +
+                       " if you trust this file, or " + own + " FILE to choose the file yourself");
+    }
+    return list;
 }
 
 std::vector<std::string> Simulation::dumpErrors() const
@@ -309,6 +385,15 @@ std::vector<std::string> Simulation::dumpErrors() const
 
 std::vector<std::string> Simulation::enableDump(const std::string &name, std::string *error)
 {
+    // The file names are made from the model's IDs, so they follow the rule for the names a
+    // model gives: inside the output folder.
+    if (const std::string problem = pathLeavesFolder(name + ".dump", m_options.outputDirectory);
+        !problem.empty() && !m_options.allowModelPaths) {
+        if (error)
+            *error = "the dump file name \"" + name + ".dump\" " + problem +
+                     "; give " + kAllowModelPathsOption + " if you trust this model";
+        return {};
+    }
     // GaitSym 2014's look-up order; the first match is NAME.dump, later ones NAME.TYPE.dump.
     std::vector<std::string> files;
     auto add = [&](Dump::Kind kind, const void *element, const char *type,

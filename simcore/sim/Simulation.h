@@ -41,11 +41,34 @@ struct SimulationOptions {
     ModelStateSettings modelState;
     std::optional<double> simulationTimeLimit; // -ST, applied after loading
     bool continueTime = false;                 // start at STATE SimulationTime
-    std::string kinematicsOutput;              // -K (GLOBAL OutputKinematicsFile overrides)
+    std::string kinematicsOutput;              // -K (wins over GLOBAL OutputKinematicsFile)
+    // -M given: modelState.fileName wins over GLOBAL OutputModelStateFilename.
+    bool modelStateNamedByUser = false;
+    // --allow-model-paths: the files a model names may lie outside outputDirectory.
+    bool allowModelPaths = false;
     int kinematicsStride = 1;                  // -S: a kinematics row every n steps
     // -J / GLOBAL InputKinematicsFile: recorded poses replayed instead of simulated.
     std::shared_ptr<const KinematicsRecord> kinematicsInput;
 };
+
+// A file the model file itself names for writing, and whether the run may write it: only inside
+// the output folder, unless allowModelPaths (io/OutputPaths.h). A name the command line
+// overrides is not listed.
+struct ModelNamedOutput {
+    std::string attribute; // GLOBAL OutputModelStateFilename or OutputKinematicsFile
+    std::string fileName;  // as the model gives it
+    std::string path;      // where it would be written (outputDirectory prefixed)
+    std::string when;      // "at t = 0.5 s", "before every step", ...
+    SourceLocation location;
+    std::string problem; // why it may not be written; empty when it may
+};
+std::vector<ModelNamedOutput> modelNamedOutputs(const ModelDescription &description,
+                                                const SimulationOptions &options);
+// For each model-named output a located note ("this model asks to write ModelState.xml at
+// t = 0.5 s, in FOLDER") or, when it may not be written, a located error naming the option that
+// allows it. A Simulation is not built while there is an error.
+DiagnosticList modelOutputDiagnostics(const ModelDescription &description,
+                                      const SimulationOptions &options);
 
 enum class EndKind {
     Running,

@@ -9,6 +9,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -303,17 +304,24 @@ private slots:
             QVERIFY2(QFile::exists(dir.filePath(f)), f);
     }
 
-    void globalOutputSettingsOverrideTheCommandLine()
+    void globalOutputTimeOverridesTheCommandLineButTheUsersFileNameWins()
     {
+        // GaitSym 2014 let GLOBAL win over -M and -t; here GLOBAL's time still wins, but the
+        // user's own file name is used (docs/compatibility.md).
         QTemporaryDir dir;
         const QString model = writeModel(
             dir, "OutputModelStateFilename=\"fromfile.xml\" OutputModelStateAtTime=\"0.1\"");
         const Run r = runGaitsym({"-c", model, "-M", "fromcli.xml", "-t", "0.3"}, dir.path());
         QCOMPARE(r.exitCode, 0);
-        QVERIFY(QFile::exists(dir.filePath("fromfile.xml")));
-        QVERIFY(!QFile::exists(dir.filePath("fromcli.xml")));
+        QVERIFY(!QFile::exists(dir.filePath("fromfile.xml")));
+        QFile state(dir.filePath("fromcli.xml"));
+        QVERIFY(state.open(QIODevice::ReadOnly));
+        const QRegularExpression time("SimulationTime=\"([^\"]+)\"");
+        const auto m = time.match(QString::fromUtf8(state.readAll()));
+        QVERIFY(m.hasMatch());
+        QVERIFY2(std::abs(m.captured(1).toDouble() - 0.1) < 0.002, qPrintable(m.captured(1)));
         // The state reloads, and from it a further run does not write again at once.
-        const Run again = runGaitsym({"--check", "-c", dir.filePath("fromfile.xml")});
+        const Run again = runGaitsym({"--check", "-c", dir.filePath("fromcli.xml")}, dir.path());
         QCOMPARE(again.exitCode, 0);
     }
 
