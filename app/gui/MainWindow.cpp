@@ -443,6 +443,12 @@ bool MainWindow::openFile(const QString &path)
 {
     if (!m_document->maybeReplace("Opening " + QFileInfo(path).fileName()))
         return false;
+    // Another model writes into its own folder until Output Selection… names another.
+    if (QFileInfo(path).absoluteFilePath() != m_file && !m_dumpFolder.isEmpty()) {
+        m_dumpFolder.clear();
+        QMetaObject::invokeMethod(m_worker, "setDumps", Qt::QueuedConnection,
+                                  Q_ARG(QStringList, m_dumpIds), Q_ARG(QString, QString()));
+    }
     startLoad(path, LoadKind::Open);
     return true;
 }

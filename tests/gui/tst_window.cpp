@@ -8,6 +8,7 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDirIterator>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QGraphicsScene>
@@ -1052,6 +1053,85 @@ private slots:
                  qPrintable(w.statusList()->item(1)->text()));
         QVERIFY(openAndWait(w, kExample));
         QVERIFY(w.statusList()->item(0)->text().contains("0 note(s); corrections: mac-start-fibre"));
+    }
+
+    // A model's own output files: shown in the status window, written into the output folder
+    // (the model's folder, or Output Selection's), and refused through Open and Run when they
+    // would leave it, with the command line's message.
+    void modelNamedOutputsStayInTheOutputFolder()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir root;
+        QVERIFY(QDir(root.path()).mkpath("work/out"));
+        const QString work = root.path() + "/work";
+        auto modelNaming = [](const QString &file) {
+            QString text = kThreeBodies;
+            text.replace("TimeLimit=\"0\"", "TimeLimit=\"0.01\" OutputModelStateFilename=\"" +
+                                                 file + "\" OutputModelStateAtTime=\"0.005\"");
+            return text.toUtf8();
+        };
+        auto listing = [&] {
+            QStringList names;
+            QDirIterator it(root.path(), QDir::AllEntries | QDir::NoDotAndDotDot,
+                            QDirIterator::Subdirectories);
+            while (it.hasNext())
+                names << QDir(root.path()).relativeFilePath(it.next());
+            names.sort();
+            return names;
+        };
+        auto statusText = [&] {
+            QStringList lines;
+            for (int i = 0; i < w.statusList()->count(); ++i)
+                lines << w.statusList()->item(i)->text();
+            return lines.join('\n');
+        };
+        QVERIFY(writeFile(work + "/good.xml", modelNaming("state.xml")));
+        QVERIFY(writeFile(work + "/bad.xml", modelNaming("../state.xml")));
+
+        // Allowed: the status window says what the model asks to write, and where.
+        QVERIFY(openAndWait(w, work + "/good.xml"));
+        QVERIFY2(statusText().contains("note: GLOBAL attribute OutputModelStateFilename: this "
+                                       "model asks to write state.xml at t = 0.005 s, in " +
+                                       QDir(work).canonicalPath()),
+                 qPrintable(statusText()));
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(waitUntilEnded(w));
+        QVERIFY(QFile::exists(work + "/state.xml"));
+
+        // Output Selection's folder is the one folder for dumps and the model's own files.
+        auto answered = whenModal([&](QWidget *modal) {
+            auto *folder = modal->findChild<QLineEdit *>();
+            auto *buttons = modal->findChild<QDialogButtonBox *>();
+            if (!folder || !buttons) {
+                modal->close();
+                return;
+            }
+            folder->setText(work + "/out");
+            QTest::mouseClick(buttons->button(QDialogButtonBox::Ok), Qt::LeftButton);
+        });
+        QVERIFY(triggerAndWaitForLoad(w, "Output Selection…"));
+        QVERIFY(*answered);
+        QVERIFY(statusText().contains("state.xml at t = 0.005 s, in " +
+                                      QDir(work + "/out").canonicalPath()));
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(waitUntilEnded(w));
+        QVERIFY(QFile::exists(work + "/out/state.xml"));
+
+        // Refused: Open says why, with the command line's message, and Run writes nothing.
+        const QStringList before = listing();
+        QVERIFY(openAndWait(w, work + "/bad.xml", false));
+        const QRegularExpression refusal(
+            "bad\\.xml:\\d+:\\d+: error: GLOBAL attribute OutputModelStateFilename: "
+            "\"\\.\\./state\\.xml\" leaves the output folder through \\.\\.: a model file may "
+            "only name files inside the output folder " +
+            QRegularExpression::escape(QDir(work).canonicalPath()));
+        QVERIFY2(refusal.match(statusText()).hasMatch(), qPrintable(statusText()));
+        QVERIFY(statusText().contains("could not be opened"));
+        QVERIFY(trigger(w, "Run"));
+        QTest::qWait(500);
+        QCOMPARE(listing(), before);
+        QVERIFY(!QFile::exists(root.path() + "/state.xml"));
+        QVERIFY(openAndWait(w, kExample));
     }
 };
 
