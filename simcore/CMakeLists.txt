@@ -11,6 +11,7 @@ add_library(simcore STATIC
     config/ParseDataTarget.cpp
     config/ParseMuscle.cpp
     config/ParseReporter.cpp
+    config/Plausibility.cpp
     config/SanityCheck.cpp
     config/ParseGeom.cpp
     config/ParseGlobal.cpp

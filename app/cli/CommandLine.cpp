@@ -4,6 +4,7 @@
 
 #include "config/StringGrammar.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -118,8 +119,18 @@ given here (-M, -K) win over GLOBAL's; -ST is applied after loading. Window, cam
 ignored with a warning (see docs/cli.md); -W, -f and -D set the pictures' camera.
 
 Options new in this version:
-  --check                   read and build the model, print every diagnostic, do not run
+  --check                   read and build the model, print every diagnostic and the
+                            plausibility warnings (docs/cli.md), do not run
   --strict                  treat warnings as errors (notes stay notes)
+  --ignore-warning NAME     silence a plausibility check (repeatable; as IOCONTROL
+                            IgnoreWarnings): hinge-no-stops, implausible-density,
+                            inertia-vs-mesh, anchor-far, attachment-far, outside-bounds,
+                            no-contacts, below-floor, undriven-muscles
+  --plausible-density MIN,MAX  implausible-density's range (default 100,20000 kg/m^3)
+  --inertia-mesh-factor F   inertia-vs-mesh: largest ratio of moments (default 20)
+  --anchor-distance F       anchor-far: body sizes from the body (default 1)
+  --attachment-distance F   attachment-far: body sizes from the body (default 1)
+  --floor-depth M           below-floor: deepest a contact geom starts (default 0.01)
   --corrections LIST        corrections of GaitSym 2014's computations to apply, overriding
                             GLOBAL Corrections: none (the default: GaitSym 2014's numbers),
                             all, or names separated by commas or spaces (docs/compatibility.md)
@@ -430,6 +441,44 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             if (!take("t") || !number(v) || v < 0)
                 return fail(a + " needs a tolerance (0 or more)");
             o.sanityTolerance = v;
+        } else if (a == "--ignore-warning") {
+            if (!take("name"))
+                return fail(a + " needs a warning name");
+            std::string list = value;
+            std::replace(list.begin(), list.end(), ',', ' ');
+            for (const std::string &name : tokenize(list)) {
+                if (!isPlausibilityCheckName(name)) {
+                    std::string known;
+                    for (const auto &n : plausibilityCheckNames())
+                        known += (known.empty() ? "" : ", ") + n;
+                    return fail(a + ": unknown warning name \"" + name + "\"; expected one of " +
+                                known);
+                }
+                o.ignoredWarnings.push_back(name);
+            }
+        } else if (a == "--plausible-density") {
+            std::string list = take("min,max") ? value : std::string();
+            std::replace(list.begin(), list.end(), ',', ' ');
+            const auto parts = tokenize(list);
+            const auto lo = parts.size() == 2 ? parseNumber(parts[0]) : std::nullopt;
+            const auto hi = parts.size() == 2 ? parseNumber(parts[1]) : std::nullopt;
+            if (!lo || !hi || !(*lo > 0) || !(*hi > *lo) || !std::isfinite(*hi))
+                return fail(a + " needs two densities MIN,MAX in kg/m^3 with 0 < MIN < MAX");
+            o.plausibility.minDensity = *lo;
+            o.plausibility.maxDensity = *hi;
+        } else if (a == "--inertia-mesh-factor") {
+            if (!take("f") || !number(o.plausibility.inertiaMeshFactor) ||
+                !(o.plausibility.inertiaMeshFactor >= 1))
+                return fail(a + " needs a factor of 1 or more");
+        } else if (a == "--anchor-distance" || a == "--attachment-distance") {
+            double &v = a == "--anchor-distance" ? o.plausibility.anchorDistance
+                                                 : o.plausibility.attachmentDistance;
+            if (!take("f") || !number(v) || !(v >= 0))
+                return fail(a + " needs a number of body sizes (0 or more)");
+        } else if (a == "--floor-depth") {
+            if (!take("m") || !number(o.plausibility.floorDepth) ||
+                !(o.plausibility.floorDepth >= 0))
+                return fail(a + " needs a depth in metres (0 or more)");
         } else if (a == "--allow-model-paths") {
             o.allowModelPaths = true;
         } else if (a == "--output-dir") {

@@ -3,6 +3,7 @@
 
 #include "FrameOptions.h"
 #include "config/ModelDescription.h"
+#include "config/Plausibility.h"
 #include "sim/Simulation.h"
 
 #include <optional>
@@ -37,6 +38,8 @@ struct CommandLineOptions {
     ModelStateSettings modelState;
     bool modelStateNamedByUser = false; // -M given: its name wins over GLOBAL's
     bool allowModelPaths = false;       // --allow-model-paths
+    PlausibilityLimits plausibility;    // the lines of --check's plausibility checks
+    std::vector<std::string> ignoredWarnings; // --ignore-warning
     bool newStyleInputs = false;
     bool quiet = false;
     bool check = false;

@@ -270,6 +270,14 @@ int main(int argc, char **argv)
     ModelDescription model = parseModelFile(o.configFile, parseOptions);
     if (has(int(DebugLevel::Xml)))
         printXmlTrace(model);
+    // The plausibility checks run in --check only: a plain run pays nothing for them.
+    if (o.check && !model.diagnostics.hasErrors()) {
+        PlausibilityInputs inputs;
+        inputs.ignored = o.ignoredWarnings;
+        inputs.graphicsRoot = o.graphicsRoot;
+        inputs.meshLimits = o.meshLimits;
+        checkPlausibility(model, o.plausibility, inputs, model.diagnostics);
+    }
     if (o.strict)
         model.diagnostics.promoteWarnings();
     std::cerr << model.diagnostics.formatAll();

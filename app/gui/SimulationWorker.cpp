@@ -121,6 +121,15 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
     sceneOptions.graphicsRoot = graphicsRoot.toStdString();
     auto builder = std::make_unique<SceneBuilder>(*sim, sceneOptions, &m_meshes);
     items += toItems(builder->diagnostics());
+    // The plausibility checks, on the meshes the viewport has just read.
+    PlausibilityInputs checks;
+    checks.graphicsRoot = sceneOptions.graphicsRoot;
+    checks.readMesh = [this, &sceneOptions](const std::string &path) {
+        return m_meshes.load(path, sceneOptions.meshLimits).mesh;
+    };
+    DiagnosticList plausibility;
+    checkPlausibility(description, PlausibilityLimits(), checks, plausibility);
+    items += toItems(plausibility);
 
     m_builder.reset();
     m_sim = std::move(sim);

@@ -23,6 +23,8 @@ std::string Diagnostic::format() const
         s += ": ";
     }
     s += message;
+    if (!check.empty())
+        s += " [" + check + "]";
     return s;
 }
 
@@ -30,21 +32,21 @@ void DiagnosticList::error(const SourceLocation &where, const std::string &eleme
                            const std::string &id, const std::string &attribute,
                            const std::string &message)
 {
-    m_items.push_back({Severity::Error, where, element, id, attribute, message});
+    m_items.push_back({Severity::Error, where, element, id, attribute, message, {}});
 }
 
 void DiagnosticList::warning(const SourceLocation &where, const std::string &element,
                              const std::string &id, const std::string &attribute,
                              const std::string &message)
 {
-    m_items.push_back({Severity::Warning, where, element, id, attribute, message});
+    m_items.push_back({Severity::Warning, where, element, id, attribute, message, {}});
 }
 
 void DiagnosticList::note(const SourceLocation &where, const std::string &element,
                           const std::string &id, const std::string &attribute,
                           const std::string &message)
 {
-    m_items.push_back({Severity::Note, where, element, id, attribute, message});
+    m_items.push_back({Severity::Note, where, element, id, attribute, message, {}});
 }
 
 bool DiagnosticList::hasErrors() const { return errorCount() > 0; }

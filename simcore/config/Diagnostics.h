@@ -27,6 +27,9 @@ struct Diagnostic {
     std::string id;
     std::string attribute;
     std::string message;
+    // The named check that found it (config/Plausibility.h), which IgnoreWarnings silences;
+    // empty for the parser's own diagnostics.
+    std::string check;
 
     std::string format() const;
 };

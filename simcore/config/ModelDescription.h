@@ -313,6 +313,8 @@ struct ModelDescription {
     std::string sanityCheckLeft, sanityCheckRight, sanityCheckAxis;
     double sanityCheckTolerance = 1e-9; // IOCONTROL SanityCheckTolerance, or the command line
     SourceLocation sanityCheckLocation; // the IOCONTROL that asked for the check
+    // IOCONTROL IgnoreWarnings: the plausibility checks silenced in this model, by name.
+    std::vector<std::string> ignoredWarnings;
     DiagnosticList diagnostics;
 
     const BodyDescription *findBody(const std::string &id) const;

@@ -98,6 +98,12 @@ bool Simulation::writeModelState(const std::string &path, ModelStateForm form, b
             xml.writeAttribute("SanityCheckTolerance",
                                QString::fromStdString(num(m_description.sanityCheckTolerance)));
     }
+    if (!m_description.ignoredWarnings.empty()) {
+        std::string names;
+        for (const auto &n : m_description.ignoredWarnings)
+            names += (names.empty() ? "" : " ") + n;
+        xml.writeAttribute("IgnoreWarnings", QString::fromStdString(names));
+    }
     xml.writeEndElement();
 
     // Munged form: positions relative to the reference body's horizontal position, optionally

@@ -1028,9 +1028,10 @@ private slots:
         QTemporaryDir dir;
         QFile f(dir.filePath("wrap.xml"));
         QVERIFY(f.open(QIODevice::WriteOnly));
+        // The plausibility checks this small model would trip are silenced in it.
         f.write(R"xml(<?xml version="1.0"?>
 <GAITSYMODE>
-<IOCONTROL OldStyleInputs="false"/>
+<IOCONTROL OldStyleInputs="false" IgnoreWarnings="implausible-density undriven-muscles"/>
 <GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-4" ERP="0.2" CFM="1e-10"
  ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false"
  BMR="0" TimeLimit="1" DistanceTravelledBodyID="Arm" FitnessType="DistanceTravelled"/>

@@ -14,6 +14,7 @@ add_executable(tst_simcore
     tst_sanity.cpp
     tst_limits.cpp
     tst_outputpaths.cpp
+    tst_plausibility.cpp
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
 target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
