@@ -23,39 +23,6 @@ using namespace clitest;
 
 namespace {
 
-// The shared objects a run maps, from the dynamic loader's own trace (LD_DEBUG=files).
-QStringList loadedObjects(const QString &binary, const QStringList &arguments,
-                          const QString &workingDirectory)
-{
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("LD_DEBUG", "files");
-    p.setProcessEnvironment(env);
-    p.setWorkingDirectory(workingDirectory);
-    p.start(binary, arguments);
-    p.waitForFinished(120000);
-    QStringList objects;
-    static const QRegularExpression file("file=(\\S+)");
-    for (const QString &line : QString::fromUtf8(p.readAllStandardError()).split('\n')) {
-        const auto m = file.match(line);
-        if (m.hasMatch())
-            objects << QFileInfo(m.captured(1)).fileName();
-    }
-    return objects;
-}
-
-bool mapsAny(const QStringList &objects, const QStringList &prefixes, QString *which = nullptr)
-{
-    for (const QString &o : objects)
-        for (const QString &p : prefixes)
-            if (o.startsWith(p)) {
-                if (which)
-                    *which = o;
-                return true;
-            }
-    return false;
-}
-
 const QStringList kHeavy = {"libOSMesa", "libLLVM", "libQt6Gui", "libQt6DBus", "libassimp"};
 
 // A closed unit cube (12 triangles, outward winding) and a model whose body takes its mass

@@ -1,6 +1,7 @@
-// fuzz_loader: libFuzzer target feeding arbitrary bytes to the loader and builder; a model that
-// loads is run for up to 200 steps. Any crash, sanitizer report or hang is a finding.
+// fuzz_loader: libFuzzer target feeding arbitrary bytes to the loader, the plausibility checks
+// and the builder; a model that loads is run for up to 200 steps. Any crash, sanitizer report or hang is a finding.
 #include "config/ModelDescription.h"
+#include "config/Plausibility.h"
 #include "sim/Simulation.h"
 
 #include <cstddef>
@@ -18,6 +19,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     ModelDescription model = parseModelText(text, "fuzz.xml", options);
     if (model.diagnostics.hasErrors())
         return 0;
+    PlausibilityInputs inputs;
+    inputs.meshLimits.maxFileBytes = 1 << 20;
+    DiagnosticList checks;
+    checkPlausibility(model, PlausibilityLimits(), inputs, checks);
     try {
         Simulation sim(model, SimulationOptions());
         for (int i = 0; i < 200 && !sim.shouldQuit(); ++i) {
