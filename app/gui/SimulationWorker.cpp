@@ -1,6 +1,8 @@
 // SimulationWorker: loading, stepping and snapshots off the GUI thread.
 #include "SimulationWorker.h"
 
+#include "config/Plausibility.h"
+
 #include "model/joints/FloatingHingeJoint.h"
 #include "model/joints/HingeJoint.h"
 #include "model/muscles/Muscle.h"

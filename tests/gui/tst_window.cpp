@@ -1056,6 +1056,39 @@ private slots:
         QVERIFY(w.statusList()->item(0)->text().contains("0 note(s); corrections: mac-start-fibre"));
     }
 
+    // The plausibility checks show in the status window, and a click on one goes to its
+    // element's line.
+    void statusWindowShowsPlausibilityWarnings()
+    {
+        MainWindow &w = *m_window;
+        QTemporaryDir dir;
+        // Each body of kThreeBodies is 1 kg with moments of 0.02 kg m^2: the ellipsoid with
+        // them has semi-axes of sqrt(0.05) m and a density of 21.4 kg/m^3.
+        QVERIFY(writeFile(dir.filePath("light.xml"), kThreeBodies));
+        QVERIFY(openAndWait(w, dir.filePath("light.xml")));
+        int found = -1;
+        for (int i = 0; i < w.statusList()->count(); ++i)
+            if (w.statusList()->item(i)->text().contains("BODY \"B\" attribute MOI") &&
+                w.statusList()->item(i)->text().endsWith("[implausible-density]"))
+                found = i;
+        QVERIFY(found > 0);
+        QVERIFY(w.statusList()->item(found)->text().contains("a density of 21.35"));
+        QVERIFY(w.statusList()->item(0)->text().contains("3 warning(s)"));
+        QListWidgetItem *item = w.statusList()->item(found);
+        w.statusList()->scrollToItem(item);
+        QTest::mouseClick(w.statusList()->viewport(), Qt::LeftButton, {},
+                          w.statusList()->visualItemRect(item).center());
+        QTRY_COMPARE(w.editor()->textCursor().blockNumber() + 1, 10); // B's line
+        // Silenced in the model.
+        QByteArray quiet = kThreeBodies;
+        quiet.replace("OldStyleInputs=\"false\"",
+                      "OldStyleInputs=\"false\" IgnoreWarnings=\"implausible-density\"");
+        QVERIFY(writeFile(dir.filePath("quiet.xml"), quiet));
+        QVERIFY(openAndWait(w, dir.filePath("quiet.xml")));
+        QVERIFY(w.statusList()->item(0)->text().contains("0 warning(s)"));
+        QVERIFY(openAndWait(w, kExample));
+    }
+
     // A model's own output files: shown in the status window, written into the output folder
     // (the model's folder, or Output Selection's), and refused through Open and Run when they
     // would leave it, with the command line's message.
