@@ -1,6 +1,8 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "editing/ModelTextEdits.h"
+
 #include "config/Corrections.h"
 
 #include "EditorPanel.h"
@@ -210,6 +212,38 @@ void MainWindow::buildEditMenu()
     connect(wrap, &QAction::toggled, m_editorPanel, &EditorPanel::setWrapLines);
     edit->addSeparator();
     edit->addAction("&Apply", QKeySequence("Ctrl+Return"), this, &MainWindow::applyEditor);
+    // The plausibility warning selected in the status window, silenced by an edit of IOCONTROL
+    // (also in the status window's context menu).
+    m_ignoreWarningAction =
+        edit->addAction("&Ignore Warning in This Model", this, &MainWindow::ignoreSelectedWarning);
+    m_ignoreWarningAction->setEnabled(false);
+    m_status->setContextMenuPolicy(Qt::ActionsContextMenu);
+    m_status->addAction(m_ignoreWarningAction);
+    connect(m_status, &QListWidget::currentItemChanged, this, [this](QListWidgetItem *current) {
+        m_ignoreWarningAction->setEnabled(current &&
+                                          !current->data(Qt::UserRole + 2).toString().isEmpty());
+    });
+}
+
+void MainWindow::ignoreSelectedWarning()
+{
+    QListWidgetItem *item = m_status->currentItem();
+    const QString check = item ? item->data(Qt::UserRole + 2).toString() : QString();
+    if (check.isEmpty()) {
+        statusBar()->showMessage("Select a plausibility warning in the status window first", 5000);
+        return;
+    }
+    QString why;
+    const auto edit = ignoreWarningEdit(m_editor->toPlainText(), check, &why);
+    if (!edit) {
+        statusBar()->showMessage("Cannot ignore " + check + ": " + why, 5000);
+        return;
+    }
+    // One undo step in the editor, then applied as Apply does; Save keeps it.
+    applyTextEdit(*m_editor, *edit);
+    statusBar()->showMessage("Ignoring " + check + " in this model (IOCONTROL IgnoreWarnings)",
+                             5000);
+    applyEditor();
 }
 
 void MainWindow::buildMenus()
@@ -702,6 +736,7 @@ void MainWindow::showDiagnostics(const QList<DiagnosticItem> &items, const QStri
         auto *item = new QListWidgetItem(d.text, m_status);
         item->setData(Qt::UserRole, d.file);
         item->setData(Qt::UserRole + 1, d.line);
+        item->setData(Qt::UserRole + 2, d.check);
         item->setForeground(d.error  ? QColor(170, 0, 0)
                             : d.note ? QColor(40, 80, 140)
                                      : QColor(140, 90, 0));

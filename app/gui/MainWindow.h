@@ -104,6 +104,7 @@ public slots:
     void reload();
     // Re-reads the edited text into the simulation, keeping the camera; the file is unchanged.
     void applyEditor();
+    void ignoreSelectedWarning();
     // Writes the edited text to the model file (temporary file, then renamed).
     bool saveEditor();
     bool saveEditorAs();
@@ -178,6 +179,7 @@ private:
     QMenu *m_recentMenu = nullptr;
     QMenu *m_editMenu = nullptr;
     QAction *m_runAction = nullptr;
+    QAction *m_ignoreWarningAction = nullptr;
     ModelDocument *m_document = nullptr;
     EditorPanel *m_editorPanel = nullptr;
     QString m_file;

@@ -26,6 +26,7 @@ QList<DiagnosticItem> toItems(const DiagnosticList &list)
         item.line = d.location.line;
         item.error = d.severity == Severity::Error;
         item.note = d.severity == Severity::Note;
+        item.check = QString::fromStdString(d.check);
         items.push_back(item);
     }
     return items;

@@ -30,6 +30,7 @@ struct DiagnosticItem {
     int line = 0;
     bool error = false;
     bool note = false; // something to know, not a problem (a GaitSym 2014 computation in force)
+    QString check{};   // the plausibility check's name, which IgnoreWarnings takes
 };
 
 struct RunStatus {

@@ -821,7 +821,8 @@ private slots:
     }
 };
 
-int runWindowTests(int argc, char **argv); // tst_window.cpp
+int runWindowTests(int argc, char **argv);  // tst_window.cpp
+int runEditingTests(int argc, char **argv); // tst_editing.cpp
 
 int main(int argc, char **argv)
 {
@@ -837,7 +838,8 @@ int main(int argc, char **argv)
     installModalWatchdog();
     TestGui test;
     const int gui = QTest::qExec(&test, argc, argv);
-    return runWindowTests(argc, argv) | gui;
+    const int editing = runEditingTests(argc, argv);
+    return runWindowTests(argc, argv) | gui | editing;
 }
 
 #include "tst_gui.moc"

@@ -1079,6 +1079,22 @@ private slots:
         QTest::mouseClick(w.statusList()->viewport(), Qt::LeftButton, {},
                           w.statusList()->visualItemRect(item).center());
         QTRY_COMPARE(w.editor()->textCursor().blockNumber() + 1, 10); // B's line
+        // Edit ▸ Ignore Warning in This Model adds its name to IOCONTROL, in one undo step, and
+        // applies the text: the warnings are gone, and the file is untouched until Save.
+        QVERIFY(triggerAndWaitForLoad(w, "Ignore Warning in This Model"));
+        const QString edited = w.editor()->toPlainText();
+        QString expected = kThreeBodies;
+        expected.replace("<IOCONTROL OldStyleInputs", "<IOCONTROL IgnoreWarnings=\"implausible-density\" OldStyleInputs");
+        QCOMPARE(edited, expected);
+        QVERIFY(w.statusList()->item(0)->text().contains("0 warning(s)"));
+        QVERIFY(w.document()->isModified());
+        QCOMPARE(readFile(dir.filePath("light.xml")), QByteArray(kThreeBodies));
+        QVERIFY(trigger(w, "Undo"));
+        QCOMPARE(w.editor()->toPlainText(), QString(kThreeBodies));
+        QVERIFY(trigger(w, "Redo"));
+        QCOMPARE(w.editor()->toPlainText(), expected);
+        QVERIFY(trigger(w, "Save"));
+        QCOMPARE(readFile(dir.filePath("light.xml")), expected.toUtf8());
         // Silenced in the model.
         QByteArray quiet = kThreeBodies;
         quiet.replace("OldStyleInputs=\"false\"",

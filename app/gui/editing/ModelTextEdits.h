@@ -1,0 +1,32 @@
+// ModelTextEdits: edits the window makes to the model text on the user's behalf, each worked
+// out against the current text and made as one step of the editor's undo history, so that the
+// editor, the file and the running model never disagree and everything else the user wrote
+// stays as it was, byte for byte.
+#pragma once
+
+#include <QString>
+
+#include <optional>
+
+class QPlainTextEdit;
+
+namespace gaitsym::gui {
+
+// Replace `length` characters at `position` with `text`.
+struct TextEdit {
+    int position = 0;
+    int length = 0;
+    QString text;
+};
+
+// The edit that adds `name` to IOCONTROL IgnoreWarnings: to the first IOCONTROL's attribute
+// when it has one, as a new attribute of the first IOCONTROL otherwise, or in a new IOCONTROL
+// after the root's start tag when there is none. Nothing, with the reason in `why`, when the
+// text is not well-formed XML or the name is already ignored.
+std::optional<TextEdit> ignoreWarningEdit(const QString &modelText, const QString &name,
+                                          QString *why);
+
+// Makes the edit in the editor as one undoable step.
+void applyTextEdit(QPlainTextEdit &editor, const TextEdit &edit);
+
+} // namespace gaitsym::gui
