@@ -752,13 +752,14 @@ private slots:
         QVERIFY2(near(metabolicEnergy, metabolic, energyTolerance), qPrintable(summary));
         QVERIFY2(near(summaryValue(summary, "Energy:"), mechanical, energyTolerance),
                  qPrintable(summary));
-        // One note for the 52 cylinder wraps in GaitSym 2014's mode, none corrected; --strict
-        // does not make notes errors.
+        // One note for the 52 cylinder wraps in GaitSym 2014's mode, none corrected, and one
+        // for the undriven muscles in both; --strict does not make notes errors.
         const Run strict = runGaitsym(QStringList{"--check", "--strict", "-c", model} + options);
         QCOMPARE(strict.exitCode, 0);
-        QCOMPARE(strict.err.count(": note: "), options.isEmpty() ? 1 : 0);
-        QVERIFY2(strict.out.contains(options.isEmpty() ? "1 note(s); corrections: none"
-                                                       : "0 note(s); corrections: mac-start-fibre, "),
+        QCOMPARE(strict.err.count(": note: "), options.isEmpty() ? 2 : 1);
+        QCOMPARE(strict.err.count("[undriven-muscles]"), 1);
+        QVERIFY2(strict.out.contains(options.isEmpty() ? "2 note(s); corrections: none"
+                                                       : "1 note(s); corrections: mac-start-fibre, "),
                  qPrintable(strict.out));
     }
 

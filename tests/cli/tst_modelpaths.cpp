@@ -224,7 +224,9 @@ private slots:
                      .match(r.err)
                      .hasMatch(),
                  qPrintable(r.err));
-        QVERIFY(r.out.contains("0 warning(s), 1 note(s)"));
+        // The pendulum's own plausibility warnings aside, the one note is this.
+        QVERIFY2(QRegularExpression("\\d+ warning\\(s\\), 1 note\\(s\\)").match(r.out).hasMatch(),
+                 qPrintable(r.out));
     }
 };
 
