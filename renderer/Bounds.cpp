@@ -1,5 +1,8 @@
-// Bounds: the world-space box of a scene's bodies and geoms.
+// Bounds: the world-space box of a scene's bodies and geoms, and the camera that frames it.
 #include "Bounds.h"
+
+#include <cmath>
+#include <numbers>
 
 namespace gaitsym::render {
 
@@ -55,6 +58,47 @@ Eigen::AlignedBox3d sceneBounds(const scene::Scene &scene, const RenderStyle &st
             }
         }
     return box;
+}
+
+double framingDistance(const Camera &camera, const Eigen::AlignedBox3d &box, double aspect,
+                       double fill)
+{
+    if (box.isEmpty())
+        return camera.distance;
+    // The camera's axes as view() makes them: towards the eye, right and up.
+    Camera unit = camera;
+    unit.distance = 1;
+    const Eigen::Vector3d towardsEye = (unit.eye() - unit.target).normalized();
+    const Eigen::Vector3d right = (-towardsEye).cross(unit.up()).normalized();
+    const Eigen::Vector3d up = right.cross(-towardsEye);
+    // A corner at depth D − r·e from the eye projects inside the limit when its offsets across
+    // and up are no more than that depth times tan(fov / 2)·fill (times the aspect across).
+    const double t = std::tan(camera.fieldOfViewDegrees * std::numbers::pi / 360) * fill;
+    double distance = 0;
+    for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d r = box.corner(Eigen::AlignedBox3d::CornerType(i)) - camera.target;
+        const double along = r.dot(towardsEye);
+        distance = std::max({distance, along + std::abs(r.dot(up)) / t,
+                             along + std::abs(r.dot(right)) / (t * aspect)});
+    }
+    return distance;
+}
+
+void frameBox(Camera &camera, const Eigen::AlignedBox3d &box, double aspect, double fill)
+{
+    if (box.isEmpty())
+        return;
+    camera.target = box.center();
+    // A box of no size (one point) is framed as a 0.1 m cube.
+    Eigen::AlignedBox3d framed = box;
+    if (box.sizes().maxCoeff() < 1e-9)
+        framed.extend(box.center() + Eigen::Vector3d::Constant(0.05))
+            .extend(box.center() - Eigen::Vector3d::Constant(0.05));
+    camera.distance = framingDistance(camera, framed, aspect, fill);
+    // The nearest corner is at least half the box's diagonal nearer than the target.
+    const double nearest = camera.distance - 0.5 * framed.diagonal().norm();
+    camera.nearClip = std::max(std::min(camera.distance / 100, 0.5 * nearest), 1e-4);
+    camera.farClip = camera.distance * 100;
 }
 
 } // namespace gaitsym::render

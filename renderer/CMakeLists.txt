@@ -15,7 +15,9 @@ add_library(renderer STATIC
     OffscreenContext.cpp
     OffscreenRenderer.cpp
     Picking.cpp
+    Normals.cpp
     Renderer.cpp
+    Simplify.cpp
 )
 target_include_directories(renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/simcore PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

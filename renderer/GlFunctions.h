@@ -16,23 +16,28 @@ using ProcResolver = void *(*)(const char *name, void *context);
 #define GAITSYM_GL_FUNCTIONS(X)                                                                    \
     X(ActiveTexture)                                                                               \
     X(AttachShader)                                                                                \
-    X(BindBuffer) X(BindFramebuffer) X(BindRenderbuffer) X(BindVertexArray) X(BlendFunc)           \
-        X(BlitFramebuffer) X(BufferData) X(CheckFramebufferStatus) X(Clear) X(ClearColor)          \
-            X(CompileShader) X(CreateProgram) X(CreateShader) X(CullFace) X(DeleteBuffers)         \
-                X(DeleteFramebuffers) X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader)      \
-                    X(DeleteVertexArrays) X(DepthFunc) X(DepthMask) X(Disable) X(DrawArrays)       \
-                        X(DrawElements) X(Enable) X(EnableVertexAttribArray) X(Finish) X(          \
-                            FramebufferRenderbuffer) X(FrontFace) X(GenBuffers) X(GenFramebuffers) \
-                            X(GenRenderbuffers) X(GenVertexArrays) X(GetError) X(GetIntegerv)      \
-                                X(GetProgramInfoLog) X(GetProgramiv) X(GetShaderInfoLog)           \
-                                    X(GetShaderiv) X(GetString) X(GetUniformLocation)              \
-                                        X(LinkProgram) X(PixelStorei) X(PolygonMode) X(ReadBuffer) \
-                                            X(ReadPixels) X(RenderbufferStorage)                   \
-                                                X(RenderbufferStorageMultisample) X(ShaderSource)  \
-                                                    X(Uniform1f) X(Uniform1i) X(Uniform3fv)        \
-                                                        X(Uniform4fv) X(UniformMatrix4fv)          \
-                                                            X(UseProgram) X(VertexAttribPointer)   \
-                                                                X(Viewport)
+    X(BindBuffer)                                                                                  \
+    X(BindFramebuffer)                                                                             \
+    X(BindRenderbuffer) X(BindVertexArray) X(BlendFunc) X(BlitFramebuffer) X(BufferData)           \
+        X(BufferSubData) X(CheckFramebufferStatus) X(Clear) X(ClearColor) X(CompileShader)         \
+            X(CreateProgram) X(CreateShader) X(CullFace) X(DeleteBuffers) X(DeleteFramebuffers)    \
+                X(DeleteProgram) X(DeleteRenderbuffers) X(DeleteShader) X(DeleteVertexArrays)      \
+                    X(DepthFunc) X(DepthMask) X(Disable) X(DrawArrays) X(DrawElements) X(Enable)   \
+                        X(EnableVertexAttribArray) X(Finish) X(FramebufferRenderbuffer)            \
+                            X(FrontFace) X(GenBuffers) X(GenFramebuffers) X(GenRenderbuffers)      \
+                                X(GenVertexArrays) X(GetError) X(GetIntegerv) X(GetProgramInfoLog) \
+                                    X(GetProgramiv) X(GetShaderInfoLog) X(GetShaderiv)             \
+                                        X(GetString) X(GetUniformLocation) X(LinkProgram)          \
+                                            X(PixelStorei) X(PolygonMode) X(PolygonOffset)         \
+                                                X(ReadBuffer) X(ReadPixels) X(RenderbufferStorage) \
+                                                    X(RenderbufferStorageMultisample)              \
+                                                        X(ShaderSource) X(Uniform1f) X(Uniform1i)  \
+                                                            X(Uniform2f) X(Uniform3fv)             \
+                                                                X(Uniform4fv) X(UniformMatrix3fv)  \
+                                                                    X(UniformMatrix4fv)            \
+                                                                        X(UseProgram)              \
+                                                                            X(VertexAttribPointer) \
+                                                                                X(Viewport)
 
 struct GlFunctions {
 #define GAITSYM_GL_MEMBER(name) decltype(&::gl##name) name = nullptr;

@@ -1,7 +1,9 @@
 // Renderer: shapes, shaders and the draw list.
 #include "Renderer.h"
 
+#include "Normals.h"
 #include "Shaders.h"
+#include "Simplify.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,14 +18,51 @@ Colour activationColour(double activation, float alpha)
     return {float(1 - a), float(g), float(a), alpha};
 }
 
+std::vector<Light> keyAndFillLights()
+{
+    return {{{-0.6, -1, 1.6},
+             Eigen::Vector3f::Constant(0.4f),
+             Eigen::Vector3f::Constant(0.8f),
+             Eigen::Vector3f::Constant(0.6f)},
+            {{1, -0.6, 0.2},
+             Eigen::Vector3f::Zero(),
+             Eigen::Vector3f::Constant(0.45f),
+             Eigen::Vector3f::Zero()}};
+}
+
+std::vector<Light> gaitsym2014Lights()
+{
+    return {{{0.5, -1, 1}, Eigen::Vector3f::Constant(0.2f), {0.3f, 0.6f, 0.3f}, {0.4f, 0.6f, 0.4f}},
+            {{0.5, 1, 1}, Eigen::Vector3f::Constant(0.2f), {0.3f, 0.3f, 0.6f}, {0.4f, 0.4f, 0.6f}},
+            {{-1, 0, 0}, Eigen::Vector3f::Constant(0.2f), {0.6f, 0.3f, 0.3f}, {0.6f, 0.4f, 0.4f}},
+            {{0, 0, -1},
+             Eigen::Vector3f::Constant(0.1f),
+             Eigen::Vector3f::Constant(0.2f),
+             Eigen::Vector3f::Constant(0.3f)}};
+}
+
+RenderStyle RenderStyle::gaitsym2014()
+{
+    RenderStyle s;
+    s.body = Colour::rgb(0, 255, 0);
+    s.strapCylinder = Colour::rgb(255, 0, 255);
+    s.gridFadeStart = s.gridFadeEnd = 0;
+    s.shading = Shading::Flat;
+    s.lights = gaitsym2014Lights();
+    s.material = Material();
+    s.shadows = false;
+    s.sky = false;
+    return s;
+}
+
 namespace {
 
 struct Shape {
     std::vector<Eigen::Vector3f> vertices;
-    std::vector<std::uint32_t> indices;
+    std::vector<std::array<std::uint32_t, 3>> triangles;
     void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c)
     {
-        indices.insert(indices.end(), {a, b, c});
+        triangles.push_back({a, b, c});
     }
 };
 
@@ -100,7 +139,7 @@ Shape quadShape()
 {
     Shape s;
     s.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
-    s.indices = {0, 1, 2, 0, 2, 3};
+    s.triangles = {{0, 1, 2}, {0, 2, 3}};
     return s;
 }
 
@@ -110,6 +149,36 @@ Eigen::Matrix4f poseMatrix(const scene::Pose &pose)
     m.block<3, 3>(0, 0) = pose.orientation.normalized().toRotationMatrix().cast<float>();
     m.block<3, 1>(0, 3) = pose.position.cast<float>();
     return m;
+}
+
+// The matrix that turns normals with the model matrix: the cofactor matrix of its linear part,
+// det(M)·M⁻ᵀ, which is defined even for a degenerate scale (the shader normalises).
+Eigen::Matrix3f normalMatrix(const Eigen::Matrix4f &model)
+{
+    const Eigen::Matrix3f m = model.block<3, 3>(0, 0);
+    Eigen::Matrix3f n;
+    n.col(0) = m.col(1).cross(m.col(2));
+    n.col(1) = m.col(2).cross(m.col(0));
+    n.col(2) = m.col(0).cross(m.col(1));
+    return n;
+}
+
+// The projection along the direction towards a light onto the plane n·x = d:
+// p ↦ p − ((n·p − d) / (n·l)) l.
+Eigen::Matrix4f shadowMatrix(const Eigen::Vector3d &n, double d, const Eigen::Vector3d &l)
+{
+    const double k = n.dot(l);
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.block<3, 3>(0, 0) -= l * n.transpose() / k;
+    m.block<3, 1>(0, 3) = l * d / k;
+    return m.cast<float>();
+}
+
+// A light's direction in the world: given Z-up, turned with the axes when Y is up.
+Eigen::Vector3d lightDirection(const Light &light, bool yUp)
+{
+    const Eigen::Vector3d d = light.direction.normalized();
+    return yUp ? Eigen::Vector3d(d.x(), d.z(), -d.y()) : d;
 }
 
 Eigen::Matrix4f scaleMatrix(const Eigen::Vector3d &s)
@@ -175,21 +244,17 @@ bool Renderer::initialise(ProcResolver resolve, void *context, std::string &erro
     }
     auto uniform = [&](const char *name) { return m_gl.GetUniformLocation(m_program, name); };
     m_uModel = uniform("uModel");
-    m_uViewProjection = uniform("uViewProjection");
+    m_uNormalMatrix = uniform("uNormalMatrix");
     m_uColour = uniform("uColour");
     m_uMode = uniform("uMode");
-    m_uEye = uniform("uEye");
-    m_uGridColour = uniform("uGridColour");
-    m_uGridU = uniform("uGridU");
-    m_uGridV = uniform("uGridV");
-    m_uGridSpacing = uniform("uGridSpacing");
 
+    // The shapes' normals: smooth round a sphere and a cylinder's side, hard at the rims.
     const Shape sphere = sphereShape(12, 24), cylinder = cylinderShape(24), box = boxShape(),
                 quad = quadShape();
-    m_sphere = upload(sphere.vertices, sphere.indices);
-    m_cylinder = upload(cylinder.vertices, cylinder.indices);
-    m_box = upload(box.vertices, box.indices);
-    m_quad = upload(quad.vertices, quad.indices);
+    m_sphere = upload(sphere.vertices, sphere.triangles, 45);
+    m_cylinder = upload(cylinder.vertices, cylinder.triangles, 45);
+    m_box = upload(box.vertices, box.triangles, 45);
+    m_quad = upload(quad.vertices, quad.triangles, 45);
     return true;
 }
 
@@ -197,18 +262,14 @@ void Renderer::release()
 {
     if (!m_program)
         return;
-    auto free = [&](GpuMesh &m) {
-        m_gl.DeleteBuffers(1, &m.vbo);
-        m_gl.DeleteBuffers(1, &m.ebo);
-        m_gl.DeleteVertexArrays(1, &m.vao);
-        m = GpuMesh();
-    };
     free(m_sphere);
     free(m_cylinder);
     free(m_box);
     free(m_quad);
-    for (auto &[key, entry] : m_meshes)
-        free(entry.second);
+    for (auto &[key, entry] : m_meshes) {
+        free(entry.gpu);
+        free(entry.outline);
+    }
     m_meshes.clear();
     m_gl.DeleteProgram(m_program);
     m_program = 0;
@@ -225,38 +286,66 @@ std::string Renderer::description() const
     return "OpenGL " + text(GL_VERSION) + " on " + text(GL_RENDERER);
 }
 
-Renderer::GpuMesh Renderer::upload(const std::vector<Eigen::Vector3f> &vertices,
-                                   const std::vector<std::uint32_t> &indices)
+void Renderer::free(GpuMesh &m)
 {
+    m_gl.DeleteBuffers(1, &m.vbo);
+    m_gl.DeleteBuffers(1, &m.ebo);
+    m_gl.DeleteVertexArrays(1, &m.vao);
+    m = GpuMesh();
+}
+
+Renderer::GpuMesh Renderer::upload(const std::vector<Eigen::Vector3f> &vertices,
+                                   const std::vector<std::array<std::uint32_t, 3>> &triangles,
+                                   double creaseDegrees)
+{
+    const ShadedMesh shaded = withSmoothNormals(vertices, triangles, creaseDegrees);
     GpuMesh m;
+    m.creaseDegrees = creaseDegrees;
+    // One buffer: the positions, then the normals.
+    const auto bytes = GLsizeiptr(shaded.positions.size() * sizeof(Eigen::Vector3f));
     m_gl.GenVertexArrays(1, &m.vao);
     m_gl.BindVertexArray(m.vao);
     m_gl.GenBuffers(1, &m.vbo);
     m_gl.BindBuffer(GL_ARRAY_BUFFER, m.vbo);
-    m_gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Eigen::Vector3f)),
-                    vertices.data(), GL_STATIC_DRAW);
+    m_gl.BufferData(GL_ARRAY_BUFFER, 2 * bytes, nullptr, GL_STATIC_DRAW);
+    m_gl.BufferSubData(GL_ARRAY_BUFFER, 0, bytes, shaded.positions.data());
+    m_gl.BufferSubData(GL_ARRAY_BUFFER, bytes, bytes, shaded.normals.data());
     m_gl.GenBuffers(1, &m.ebo);
     m_gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
-    m_gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
-                    indices.data(), GL_STATIC_DRAW);
+    m_gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                    GLsizeiptr(shaded.indices.size() * sizeof(std::uint32_t)),
+                    shaded.indices.data(), GL_STATIC_DRAW);
     m_gl.EnableVertexAttribArray(0);
     m_gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f), nullptr);
+    m_gl.EnableVertexAttribArray(1);
+    m_gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Eigen::Vector3f),
+                             reinterpret_cast<const void *>(bytes));
     m_gl.BindVertexArray(0);
-    m.indexCount = GLsizei(indices.size());
+    m.indexCount = GLsizei(shaded.indices.size());
     return m;
 }
 
-const Renderer::GpuMesh &Renderer::meshFor(const std::shared_ptr<const scene::Mesh> &mesh)
+const Renderer::MeshEntry &Renderer::meshFor(const std::shared_ptr<const scene::Mesh> &mesh,
+                                             double creaseDegrees)
 {
     auto found = m_meshes.find(mesh.get());
-    if (found != m_meshes.end())
-        return found->second.second;
-    std::vector<std::uint32_t> indices;
-    indices.reserve(mesh->triangles.size() * 3);
-    for (const auto &t : mesh->triangles)
-        indices.insert(indices.end(), t.begin(), t.end());
-    GpuMesh gpu = upload(mesh->vertices, indices);
-    return m_meshes.emplace(mesh.get(), std::make_pair(mesh, gpu)).first->second.second;
+    if (found != m_meshes.end()) {
+        if (found->second.gpu.creaseDegrees == creaseDegrees)
+            return found->second;
+        free(found->second.gpu);
+        free(found->second.outline);
+        m_meshes.erase(found);
+    }
+    MeshEntry entry{mesh, upload(mesh->vertices, mesh->triangles, creaseDegrees), {}};
+    // A big mesh's shadow from a copy with vertices snapped to a grid of kOutlineCells across:
+    // the shadow's outline moves by less than a cell, for a small share of the triangles.
+    constexpr size_t kOutlineTriangles = 2000;
+    constexpr int kOutlineCells = 40;
+    if (mesh->triangles.size() > kOutlineTriangles) {
+        const SimpleMesh outline = clusterVertices(mesh->vertices, mesh->triangles, kOutlineCells);
+        entry.outline = upload(outline.vertices, outline.triangles, creaseDegrees);
+    }
+    return m_meshes.emplace(mesh.get(), std::move(entry)).first->second;
 }
 
 void Renderer::addSphere(const Eigen::Vector3d &centre, double radius, Colour colour)
@@ -311,6 +400,7 @@ void Renderer::addFloor(const scene::Plane &plane, const Camera &camera, const R
     m.block<3, 1>(0, 3) = centre.cast<float>();
     m_floorU = u;
     m_floorV = v;
+    m_floorCentre = centre;
     Item item{&m_quad, m, style.floor, 2, true};
     m_items.push_back(item);
 }
@@ -323,6 +413,9 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
             addFloor(plane, camera, style);
     if (style.showAxes)
         addAxes({}, style.environmentAxisSize);
+    // The floor and the axes cast no shadows.
+    for (Item &item : m_items)
+        item.castsShadow = false;
 
     if (style.showBodies)
         for (const auto &body : scene.bodies) {
@@ -332,14 +425,21 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
                     addSphere(body.pose.toWorld(v.cast<double>()), body.vertexSphereRadius,
                               style.body);
             } else if (body.mesh && style.showMeshes) {
+                const MeshEntry &entry = meshFor(body.mesh, style.creaseAngleDegrees);
                 m_items.push_back(
-                    {&meshFor(body.mesh), pose, style.body, 0, body.twoSided, style.wireframe});
+                    {&entry.gpu, pose, style.body, 0, body.twoSided, style.wireframe});
+                if (entry.outline.vao)
+                    m_items.back().outline = &entry.outline;
             } else {
                 m_items.push_back({&m_box, pose * scaleMatrix(body.placeholderSize), style.body, 0,
                                    false, style.wireframe});
             }
-            if (style.showBodyAxes)
+            if (style.showBodyAxes) {
+                const size_t first = m_items.size();
                 addAxes(body.pose, style.bodyAxisSize);
+                for (size_t i = first; i < m_items.size(); ++i)
+                    m_items[i].castsShadow = false;
+            }
         }
 
     if (style.showGeoms)
@@ -438,22 +538,138 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
         addSphere(*style.cursorPosition, style.cursorRadius, style.cursor);
 }
 
-void Renderer::drawItem(const Item &item)
+void Renderer::drawItem(const Item &item, const Eigen::Matrix4f &model, int mode)
 {
     if (item.twoSided)
         m_gl.Disable(GL_CULL_FACE);
     if (item.wireframe)
         m_gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    m_gl.UniformMatrix4fv(m_uModel, 1, GL_FALSE, item.model.data());
+    m_gl.UniformMatrix4fv(m_uModel, 1, GL_FALSE, model.data());
+    const Eigen::Matrix3f normals = normalMatrix(model);
+    m_gl.UniformMatrix3fv(m_uNormalMatrix, 1, GL_FALSE, normals.data());
     const float colour[4] = {item.colour.r, item.colour.g, item.colour.b, item.colour.a};
     m_gl.Uniform4fv(m_uColour, 1, colour);
-    m_gl.Uniform1i(m_uMode, item.mode);
+    m_gl.Uniform1i(m_uMode, mode);
     m_gl.BindVertexArray(item.mesh->vao);
     m_gl.DrawElements(GL_TRIANGLES, item.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
     if (item.wireframe)
         m_gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     if (item.twoSided)
         m_gl.Enable(GL_CULL_FACE);
+}
+
+void Renderer::setFrameUniforms(const Camera &camera, const RenderStyle &style, int width,
+                                int height)
+{
+    auto location = [&](const std::string &name) {
+        return m_gl.GetUniformLocation(m_program, name.c_str());
+    };
+    auto set3 = [&](const std::string &name, const Eigen::Vector3f &value) {
+        m_gl.Uniform3fv(location(name), 1, value.data());
+    };
+    auto setColour = [&](const char *name, const Colour &c) {
+        const float rgba[4] = {c.r, c.g, c.b, c.a};
+        m_gl.Uniform4fv(location(name), 1, rgba);
+    };
+    const Eigen::Matrix4d viewProjection =
+        camera.projection(double(width) / height) * camera.view();
+    const Eigen::Matrix4f vp = viewProjection.cast<float>(),
+                          inverse = viewProjection.inverse().cast<float>();
+    m_gl.UniformMatrix4fv(location("uViewProjection"), 1, GL_FALSE, vp.data());
+    m_gl.UniformMatrix4fv(location("uInverseViewProjection"), 1, GL_FALSE, inverse.data());
+    set3("uEye", camera.eye().cast<float>());
+    set3("uUp", (camera.yUp ? Eigen::Vector3f::UnitY() : Eigen::Vector3f::UnitZ()));
+    m_gl.Uniform1i(location("uSmooth"), style.shading == Shading::Smooth);
+
+    const int lights = int(std::min<size_t>(style.lights.size(), 4));
+    m_gl.Uniform1i(location("uLightCount"), lights);
+    for (int i = 0; i < lights; ++i) {
+        const Light &light = style.lights[size_t(i)];
+        const std::string index = "[" + std::to_string(i) + "]";
+        set3("uLightDirection" + index, lightDirection(light, camera.yUp).cast<float>());
+        set3("uLightAmbient" + index, light.ambient);
+        set3("uLightDiffuse" + index, light.diffuse);
+        set3("uLightSpecular" + index, light.specular);
+    }
+    const Material &m = style.material;
+    const float material[4] = {m.ambient, m.diffuse, m.specular, m.shininess};
+    m_gl.Uniform4fv(location("uMaterial"), 1, material);
+    m_gl.Uniform1f(location("uShadowStrength"), float(style.shadowStrength));
+
+    setColour("uGridColour", style.floorGrid);
+    set3("uGridU", m_floorU.cast<float>());
+    set3("uGridV", m_floorV.cast<float>());
+    m_gl.Uniform1f(location("uGridSpacing"), float(style.gridSpacing));
+    set3("uFadeCentre", m_floorCentre.cast<float>());
+    m_gl.Uniform2f(location("uFade"), float(style.gridFadeStart * camera.distance),
+                   float(style.gridFadeEnd * camera.distance));
+    m_gl.Uniform1i(location("uSky"), style.sky);
+    set3("uSkyHorizon", {style.skyHorizon.r, style.skyHorizon.g, style.skyHorizon.b});
+    set3("uSkyZenith", {style.skyZenith.r, style.skyZenith.g, style.skyZenith.b});
+}
+
+void Renderer::drawShadows(const scene::Scene &scene, const RenderStyle &style, bool yUp,
+                           size_t opaqueItems)
+{
+    if (!style.shadows || !style.showFloor || style.lights.empty())
+        return;
+    // Each opaque, lit item flattened onto each floor along the first light, drawn as the
+    // floor in shadow just in front of it: overlapping shadows do not darken twice.
+    // A closed mesh's triangles facing the light and those facing away flatten onto the same
+    // patch with opposite windings: culling keeps one layer (either, seen from either side).
+    const Eigen::Vector3d l = lightDirection(style.lights.front(), yUp);
+    m_gl.Enable(GL_POLYGON_OFFSET_FILL);
+    m_gl.PolygonOffset(-1, -2);
+    for (const auto &plane : scene.planes) {
+        const Eigen::Vector3d n = plane.normal.normalized();
+        if (n.dot(l) < 0.05)
+            continue; // the light is at or below the horizon of this floor
+        const Eigen::Matrix4f flatten = shadowMatrix(n, plane.offset, l);
+        for (size_t i = 0; i < opaqueItems; ++i) {
+            const Item &item = m_items[i];
+            if (item.castsShadow && item.mode == 0 && !item.wireframe) {
+                Item shadow = item;
+                shadow.colour = style.floor;
+                if (item.outline)
+                    shadow.mesh = item.outline;
+                drawItem(shadow, flatten * item.model, 4);
+            }
+        }
+    }
+    m_gl.Disable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::drawSky(const Camera &camera, bool floorShown)
+{
+    // Where nothing has been drawn: the quad sits on the far plane, behind everything. Over a
+    // floor it covers only the rows above the horizon (the camera never rolls, so the horizon
+    // is a row): a software rasteriser pays for every pixel a quad covers.
+    double bottom = -1;
+    if (floorShown) {
+        Camera unit = camera;
+        unit.distance = 1;
+        const Eigen::Vector3d forward = (unit.target - unit.eye()).normalized();
+        const Eigen::Vector3d worldUp =
+            camera.yUp ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+        // A ray through the row y (normalised device coordinates) is forward + y·tan(fov/2)·up:
+        // level where y = −(forward·U) / (tan(fov/2) up·U).
+        const double t = std::tan(camera.fieldOfViewDegrees * std::numbers::pi / 360);
+        const double upness = t * camera.up().dot(worldUp);
+        bottom =
+            upness > 1e-9 ? -forward.dot(worldUp) / upness : (forward.dot(worldUp) > 0 ? -1 : 1);
+        bottom = std::clamp(bottom - 0.01, -1.0, 1.0); // a row's overlap for the edge
+        if (bottom >= 1)
+            return;
+    }
+    Eigen::Matrix4f place = Eigen::Matrix4f::Identity();
+    place(1, 1) = float((1 - bottom) / 2);
+    place(1, 3) = float((1 + bottom) / 2);
+    m_gl.UniformMatrix4fv(m_uModel, 1, GL_FALSE, place.data());
+    m_gl.DepthMask(GL_FALSE);
+    m_gl.Uniform1i(m_uMode, 3);
+    m_gl.BindVertexArray(m_quad.vao);
+    m_gl.DrawElements(GL_TRIANGLES, m_quad.indexCount, GL_UNSIGNED_INT, nullptr);
+    m_gl.DepthMask(GL_TRUE);
 }
 
 void Renderer::draw(const scene::Scene &scene, const Camera &camera, const RenderStyle &style,
@@ -465,9 +681,13 @@ void Renderer::draw(const scene::Scene &scene, const Camera &camera, const Rende
     // Opaque first, then the translucent ones from the most opaque (GaitSym 2014's order).
     std::stable_sort(m_items.begin(), m_items.end(),
                      [](const Item &a, const Item &b) { return a.colour.a > b.colour.a; });
+    const auto firstTranslucent = size_t(
+        std::find_if(m_items.begin(), m_items.end(), [](const Item &i) { return i.colour.a < 1; }) -
+        m_items.begin());
 
     m_gl.Viewport(0, 0, width, height);
-    m_gl.ClearColor(style.background.r, style.background.g, style.background.b, style.background.a);
+    const Colour clear = style.sky ? style.skyHorizon : style.background;
+    m_gl.ClearColor(clear.r, clear.g, clear.b, style.sky ? 1 : clear.a);
     m_gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     m_gl.Enable(GL_DEPTH_TEST);
     m_gl.DepthFunc(GL_LEQUAL);
@@ -476,59 +696,19 @@ void Renderer::draw(const scene::Scene &scene, const Camera &camera, const Rende
     m_gl.FrontFace(GL_CCW);
     m_gl.Enable(GL_MULTISAMPLE);
     m_gl.UseProgram(m_program);
+    setFrameUniforms(camera, style, width, height);
 
-    const Eigen::Matrix4f viewProjection =
-        (camera.projection(double(width) / height) * camera.view()).cast<float>();
-    m_gl.UniformMatrix4fv(m_uViewProjection, 1, GL_FALSE, viewProjection.data());
-    const Eigen::Vector3f eye = camera.eye().cast<float>();
-    m_gl.Uniform3fv(m_uEye, 1, eye.data());
-
-    // GaitSym 2014's four lights (positions given Z-up; with Y up they turn with the axes).
-    struct Light {
-        Eigen::Vector3d direction, ambient, diffuse, specular;
-    };
-    const Light lights[4] = {
-        {{0.5, -1, 1}, Eigen::Vector3d::Constant(0.2), {0.3, 0.6, 0.3}, {0.4, 0.6, 0.4}},
-        {{0.5, 1, 1}, Eigen::Vector3d::Constant(0.2), {0.3, 0.3, 0.6}, {0.4, 0.4, 0.6}},
-        {{-1, 0, 0}, Eigen::Vector3d::Constant(0.2), {0.6, 0.3, 0.3}, {0.6, 0.4, 0.4}},
-        {{0, 0, -1},
-         Eigen::Vector3d::Constant(0.1),
-         Eigen::Vector3d::Constant(0.2),
-         Eigen::Vector3d::Constant(0.3)}};
-    for (int i = 0; i < 4; ++i) {
-        Eigen::Vector3d d = lights[i].direction;
-        if (camera.yUp)
-            d = Eigen::Vector3d(d.x(), d.z(), -d.y());
-        const std::string index = "[" + std::to_string(i) + "]";
-        auto set = [&](const char *name, const Eigen::Vector3d &value) {
-            const Eigen::Vector3f f = value.cast<float>();
-            m_gl.Uniform3fv(m_gl.GetUniformLocation(m_program, (name + index).c_str()), 1,
-                            f.data());
-        };
-        set("uLightDirection", d);
-        set("uLightAmbient", lights[i].ambient);
-        set("uLightDiffuse", lights[i].diffuse);
-        set("uLightSpecular", lights[i].specular);
-    }
-    const float grid[4] = {style.floorGrid.r, style.floorGrid.g, style.floorGrid.b,
-                           style.floorGrid.a};
-    m_gl.Uniform4fv(m_uGridColour, 1, grid);
-    const Eigen::Vector3f u = m_floorU.cast<float>(), v = m_floorV.cast<float>();
-    m_gl.Uniform3fv(m_uGridU, 1, u.data());
-    m_gl.Uniform3fv(m_uGridV, 1, v.data());
-    m_gl.Uniform1f(m_uGridSpacing, float(style.gridSpacing));
-
-    bool blending = false;
-    for (const Item &item : m_items) {
-        if (item.colour.a < 1 && !blending) {
-            m_gl.Enable(GL_BLEND);
-            m_gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-            m_gl.DepthMask(GL_FALSE);
-            blending = true;
-        }
-        drawItem(item);
-    }
-    if (blending) {
+    for (size_t i = 0; i < firstTranslucent; ++i)
+        drawItem(m_items[i], m_items[i].model, m_items[i].mode);
+    drawShadows(scene, style, camera.yUp, firstTranslucent);
+    if (style.sky)
+        drawSky(camera, style.showFloor && !scene.planes.empty());
+    if (firstTranslucent < m_items.size()) {
+        m_gl.Enable(GL_BLEND);
+        m_gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        m_gl.DepthMask(GL_FALSE);
+        for (size_t i = firstTranslucent; i < m_items.size(); ++i)
+            drawItem(m_items[i], m_items[i].model, m_items[i].mode);
         m_gl.DepthMask(GL_TRUE);
         m_gl.Disable(GL_BLEND);
     }

@@ -44,6 +44,7 @@ private:
     struct GpuMesh {
         GLuint vao = 0, vbo = 0, ebo = 0;
         GLsizei indexCount = 0;
+        double creaseDegrees = 0; // the crease angle its normals were made with
     };
     struct Item {
         const GpuMesh *mesh = nullptr;
@@ -52,10 +53,23 @@ private:
         int mode = 0;
         bool twoSided = false;
         bool wireframe = false;
+        bool castsShadow = true;          // when opaque and lit
+        const GpuMesh *outline = nullptr; // a coarser copy for its shadow; null: the mesh
     };
     GpuMesh upload(const std::vector<Eigen::Vector3f> &vertices,
-                   const std::vector<std::uint32_t> &indices);
-    const GpuMesh &meshFor(const std::shared_ptr<const scene::Mesh> &mesh);
+                   const std::vector<std::array<std::uint32_t, 3>> &triangles,
+                   double creaseDegrees);
+    void free(GpuMesh &mesh);
+    // A body mesh on the GPU, and its outline for shadows.
+    struct MeshEntry {
+        std::shared_ptr<const scene::Mesh> mesh;
+        GpuMesh gpu, outline;
+    };
+    const MeshEntry &meshFor(const std::shared_ptr<const scene::Mesh> &mesh, double creaseDegrees);
+    void setFrameUniforms(const Camera &camera, const RenderStyle &style, int width, int height);
+    void drawShadows(const scene::Scene &scene, const RenderStyle &style, bool yUp,
+                     size_t opaqueItems);
+    void drawSky(const Camera &camera, bool floorShown);
     void collect(const scene::Scene &scene, const Camera &camera, const RenderStyle &style);
     void addSphere(const Eigen::Vector3d &centre, double radius, Colour colour);
     void addCylinder(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius,
@@ -63,16 +77,16 @@ private:
     void addCentredCylinder(const scene::Pose &pose, double radius, double length, Colour colour);
     void addAxes(const scene::Pose &pose, double size);
     void addFloor(const scene::Plane &plane, const Camera &camera, const RenderStyle &style);
-    void drawItem(const Item &item);
+    void drawItem(const Item &item, const Eigen::Matrix4f &model, int mode);
 
     GlFunctions m_gl;
     GLuint m_program = 0;
-    GLint m_uModel = -1, m_uViewProjection = -1, m_uColour = -1, m_uMode = -1, m_uEye = -1;
-    GLint m_uGridColour = -1, m_uGridU = -1, m_uGridV = -1, m_uGridSpacing = -1;
+    GLint m_uModel = -1, m_uNormalMatrix = -1, m_uColour = -1, m_uMode = -1;
     GpuMesh m_sphere, m_cylinder, m_box, m_quad;
-    std::map<const scene::Mesh *, std::pair<std::shared_ptr<const scene::Mesh>, GpuMesh>> m_meshes;
+    std::map<const scene::Mesh *, MeshEntry> m_meshes;
     std::vector<Item> m_items;
     Eigen::Vector3d m_floorU = Eigen::Vector3d::UnitX(), m_floorV = Eigen::Vector3d::UnitY();
+    Eigen::Vector3d m_floorCentre = Eigen::Vector3d::Zero(); // under the camera's target
 };
 
 } // namespace gaitsym::render

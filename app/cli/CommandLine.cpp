@@ -152,6 +152,8 @@ Pictures (drawn offscreen through OSMesa; no display needed):
                             exists, as GaitSym 2014), or all of it
   --track-offset M          added to the followed X
   --wireframe               bodies as wireframes
+  --body-colour RRGGBB      body colour in hexadecimal (default e8dec8, ivory)
+  --no-shadows              no shadows on the floor
 
 Debug levels:
 )" + debugLevelTable();
@@ -390,6 +392,12 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
             o.frames.movieFile = value;
         } else if (a == "--wireframe") {
             o.frames.wireframe = true;
+        } else if (a == "--body-colour" || a == "--body-color") {
+            o.frames.bodyColour = take("colour") ? parseHexColour(value) : std::nullopt;
+            if (!o.frames.bodyColour)
+                return fail(a + " needs a colour as six hexadecimal digits RRGGBB, e.g. e8dec8");
+        } else if (a == "--no-shadows") {
+            o.frames.shadows = false;
         } else if (is("-L", "--hostList") || is("-v", "--Server") ||
                    is("-R", "--redundancyPercent")) {
             if (!take("value"))

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+#include <charconv>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,10 +24,28 @@ struct FrameOptions {
     std::optional<std::string> tracking;                             // --track none|x|full
     double trackingOffset = 0;                                       // --track-offset
     bool wireframe = false;                                          // --wireframe
+    std::optional<std::array<int, 3>> bodyColour;                    // --body-colour RRGGBB
+    bool shadows = true;                                             // --no-shadows
     bool wanted() const
     {
         return !framesFolder.empty() || !snapshots.empty() || !movieFile.empty();
     }
 };
+
+// Six hexadecimal digits RRGGBB (a leading # allowed) as red, green and blue 0 to 255.
+inline std::optional<std::array<int, 3>> parseHexColour(const std::string &text)
+{
+    const std::string digits = !text.empty() && text[0] == '#' ? text.substr(1) : text;
+    if (digits.size() != 6)
+        return std::nullopt;
+    std::array<int, 3> rgb{};
+    for (int i = 0; i < 3; ++i) {
+        const char *first = digits.data() + 2 * i;
+        const auto [end, error] = std::from_chars(first, first + 2, rgb[size_t(i)], 16);
+        if (error != std::errc() || end != first + 2)
+            return std::nullopt;
+    }
+    return rgb;
+}
 
 } // namespace gaitsym

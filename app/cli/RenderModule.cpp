@@ -2,6 +2,7 @@
 // the offscreen renderer (OSMesa), the camera and the movie writer.
 #include "FrameRenderer.h"
 
+#include "Bounds.h"
 #include "Camera.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
@@ -16,23 +17,6 @@ namespace gaitsym {
 
 namespace {
 
-// The box around the bodies (their meshes, or placeholder boxes) in a scene.
-Eigen::AlignedBox3d bodyBounds(const scene::Scene &s)
-{
-    Eigen::AlignedBox3d box;
-    for (const auto &b : s.bodies) {
-        if (b.mesh) {
-            const Eigen::AlignedBox3d &m = b.mesh->bounds;
-            for (int corner = 0; corner < 8; ++corner)
-                box.extend(b.pose.toWorld(m.corner(Eigen::AlignedBox3d::CornerType(corner))));
-        } else {
-            box.extend(b.pose.position - 0.5 * b.placeholderSize.norm() * Eigen::Vector3d::Ones());
-            box.extend(b.pose.position + 0.5 * b.placeholderSize.norm() * Eigen::Vector3d::Ones());
-        }
-    }
-    return box;
-}
-
 class OffscreenFrameRenderer : public FrameRenderer {
 public:
     OffscreenFrameRenderer(const FrameOptions &options,
@@ -40,6 +24,10 @@ public:
         : m_options(options), m_renderer(std::move(renderer))
     {
         m_style.wireframe = options.wireframe;
+        m_style.shadows = options.shadows;
+        if (options.bodyColour)
+            m_style.body = render::Colour::rgb((*options.bodyColour)[0], (*options.bodyColour)[1],
+                                               (*options.bodyColour)[2]);
     }
 
     void setUpCamera(const scene::Scene &first) override
@@ -49,24 +37,6 @@ public:
         const FrameOptions &options = m_options;
         render::Camera &camera = m_camera;
         camera.yUp = first.yUp;
-        const Eigen::AlignedBox3d bounds = bodyBounds(first);
-        camera.target = Eigen::Vector3d::Zero();
-        if (options.target)
-            camera.target = *options.target;
-        else if (!bounds.isEmpty())
-            camera.target = bounds.center();
-        if (options.fieldOfView)
-            camera.fieldOfViewDegrees = *options.fieldOfView;
-        if (options.distance) {
-            camera.distance = *options.distance;
-        } else if (!bounds.isEmpty()) {
-            // The model's largest extent fills about 60% of the picture's height.
-            const double extent = std::max(bounds.sizes().maxCoeff(), 0.1);
-            camera.distance =
-                extent / 0.6 / (2 * std::tan(camera.fieldOfViewDegrees * M_PI / 360.0));
-        }
-        camera.nearClip = camera.distance / 50;
-        camera.farClip = camera.distance * 20;
         if (options.azimuth)
             camera.azimuthDegrees = *options.azimuth;
         if (options.elevation)
@@ -77,6 +47,21 @@ public:
                           : tracking == "x"  ? render::Tracking::FollowX
                                              : render::Tracking::None;
         camera.trackingOffset = options.trackingOffset;
+        // Aimed at what is drawn (meshes included) from that direction, the model spanning
+        // most of the picture, as the window's Frame the Model does.
+        const Eigen::AlignedBox3d bounds = render::sceneBounds(first, m_style);
+        const double aspect = double(options.width) / options.height;
+        if (options.fieldOfView)
+            camera.fieldOfViewDegrees = *options.fieldOfView;
+        render::frameBox(camera, bounds, aspect);
+        if (options.target)
+            camera.target = *options.target;
+        if (options.distance)
+            camera.distance = *options.distance;
+        else if (options.target)
+            camera.distance = render::framingDistance(camera, bounds, aspect);
+        camera.nearClip = std::min(camera.nearClip, camera.distance / 50);
+        camera.farClip = std::max(camera.farClip, camera.distance * 20);
         if (camera.tracking == render::Tracking::FollowX && !options.target &&
             first.trackBodyPosition)
             camera.trackingOffset += camera.target.x() - first.trackBodyPosition->x();

@@ -86,14 +86,10 @@ void Viewport::frameScene()
     const Eigen::AlignedBox3d box = render::sceneBounds(*m_scene, m_style);
     if (box.isEmpty())
         return;
-    m_camera.target = box.center();
-    const double extent = std::max(box.sizes().maxCoeff(), 0.1);
-    m_camera.distance = extent / 0.6 / (2 * std::tan(m_camera.fieldOfViewDegrees * M_PI / 360.0));
-    m_camera.nearClip = m_camera.distance / 100;
-    m_camera.farClip = m_camera.distance * 100;
+    m_camera.yUp = m_scene->yUp || m_preferYUp;
+    render::frameBox(m_camera, box, double(std::max(1, width())) / std::max(1, height()));
     if (m_scene->trackBodyPosition)
         m_camera.trackingOffset = m_camera.target.x() - m_scene->trackBodyPosition->x();
-    m_camera.yUp = m_scene->yUp || m_preferYUp;
     emit cameraChanged();
     update();
 }

@@ -56,10 +56,10 @@ Coverage coverage(const QImage &image)
     return c;
 }
 
-// Only what a test puts in the scene: no floor, axes or joints.
+// Only what a test puts in the scene, in GaitSym 2014's look: no floor, axes or joints.
 RenderStyle bareStyle()
 {
-    RenderStyle s;
+    RenderStyle s = RenderStyle::gaitsym2014();
     s.showFloor = false;
     s.showAxes = false;
     s.showBodyAxes = false;
@@ -688,7 +688,7 @@ private slots:
         camera.target = {0.25, 0, 0.35};
         camera.azimuthDegrees = 25;
         camera.elevationDegrees = 15;
-        RenderStyle style;
+        RenderStyle style = RenderStyle::gaitsym2014();
         style.strapRadius = 0.01;
         style.reporterRadius = 0.02;
         const QImage image = draw(s, camera, style);
