@@ -97,10 +97,6 @@ int main(int argc, char **argv)
         camera.tracking = render::Tracking::Follow;
         const render::RenderStyle looks[2] = {render::RenderStyle::gaitsym2014(),
                                               render::RenderStyle()};
-        looks[1].sky = false;
-        looks[1].shadows = false;
-        looks[1].shading = render::Shading::Flat;
-        looks[1].gridFadeEnd = 0;
         const char *lookNames[2] = {"flat", "full"};
         // The first frame of each look uploads the meshes; it is not counted.
         for (const auto &style : looks)
