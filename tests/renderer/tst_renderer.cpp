@@ -1,9 +1,12 @@
 // Renderer tests: pictures drawn through OSMesa, checked against what the camera predicts by
 // hand (a sphere's disc, a mesh's bounding box, the horizon), against the BODY mesh attributes'
 // documented effects, and against committed golden images.
+#include "Bounds.h"
 #include "Camera.h"
 #include "ImageCompare.h"
+#include "Normals.h"
 #include "OffscreenRenderer.h"
+#include "Picking.h"
 #include "TestModels.h"
 #include "scene/SceneBuilder.h"
 
@@ -180,6 +183,45 @@ void compareBox(const Coverage &c, const QRectF &predicted)
              qPrintable(QString("bottom %1 vs %2").arg(c.bottom + 1).arg(predicted.bottom())));
 }
 
+// A UV sphere of radius r about the origin with stacks × slices quads (the poles' triangles),
+// wound anticlockwise from outside.
+std::shared_ptr<scene::Mesh> coarseSphere(double r, int stacks, int slices)
+{
+    auto mesh = std::make_shared<scene::Mesh>();
+    for (int i = 0; i <= stacks; ++i)
+        for (int j = 0; j <= slices; ++j) {
+            const double theta = std::numbers::pi * i / stacks,
+                         phi = 2 * std::numbers::pi * j / slices;
+            mesh->vertices.emplace_back(float(r * std::sin(theta) * std::cos(phi)),
+                                        float(r * std::sin(theta) * std::sin(phi)),
+                                        float(r * std::cos(theta)));
+        }
+    auto at = [&](int i, int j) { return std::uint32_t(i * (slices + 1) + j); };
+    for (int i = 0; i < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            if (i > 0)
+                mesh->triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+            if (i < stacks - 1)
+                mesh->triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+        }
+    mesh->bounds = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-r), Eigen::Vector3d::Constant(r));
+    return mesh;
+}
+
+// One white light of diffuse 1 from `towards` (Z-up), no ambient or specular, on a black
+// background: a pixel's level is 255 × the cosine of the angle between the normal and the light.
+RenderStyle oneLightStyle(const Eigen::Vector3d &towards, Shading shading)
+{
+    RenderStyle s = bareStyle();
+    s.background = Colour::rgb(0, 0, 0);
+    s.body = Colour::rgb(255, 255, 255);
+    s.lights = {
+        {towards, Eigen::Vector3f::Zero(), Eigen::Vector3f::Ones(), Eigen::Vector3f::Zero()}};
+    s.material = {0, 1, 0, 1};
+    s.shading = shading;
+    return s;
+}
+
 } // namespace
 
 class TestRenderer : public QObject {
@@ -281,8 +323,8 @@ private slots:
             // The image's up stays perpendicular to the view.
             QVERIFY(std::abs(c.up().dot(p)) < 1e-12);
         }
-        for (const Eigen::Vector3d &axis : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0),
-                                            Eigen::Vector3d(0, 0, 1)})
+        for (const Eigen::Vector3d &axis :
+             {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1)})
             QVERIFY((nearestViewPreset(axis) - axis).norm() < 1e-12);
         // 10° above the side view snaps down to it; 15° snaps up to the 22.5° ring.
         const double ten = 10 * std::numbers::pi / 180, fifteen = 15 * std::numbers::pi / 180;
@@ -658,8 +700,173 @@ private slots:
                 6);
     }
 
+    // Smooth shading worked by hand: a sphere mesh of 360 triangles, lit by one light from the
+    // left and the front, drawn smooth, has along the row through its centre the level
+    // 255·max(n·l, 0) of the true sphere's normal n where each pixel's ray meets it, within 6
+    // levels, and no step between neighbouring pixels of more than 4 levels (the true slope is
+    // under 2.5 levels a pixel there); drawn flat, the same mesh steps by tens of levels at the
+    // facets' edges.
+    void smoothShadingFollowsTheCosine()
+    {
+        const double r = 1, d = 6;
+        const int w = 960, h = 720;
+        scene::Scene s;
+        scene::Body body;
+        body.mesh = coarseSphere(r, 10, 20);
+        QCOMPARE(body.mesh->triangles.size(), size_t(360));
+        s.bodies.push_back(body);
+        const Eigen::Vector3d l = Eigen::Vector3d(-1, -1, 0).normalized();
+        const Camera camera = sideCamera(d, 30);
+        const QImage smooth = draw(s, camera, oneLightStyle(l, Shading::Smooth), w, h);
+        const QImage flat = draw(s, camera, oneLightStyle(l, Shading::Flat), w, h);
+        QVERIFY(!smooth.isNull() && !flat.isNull());
+        // The disc's radius in pixels (sphereDisc); the row through the centre, keeping 10% of
+        // the radius from the rim and where the cosine is over 0.05.
+        const double f = h / 2.0 / std::tan(15 * std::numbers::pi / 180);
+        const double disc = f * r / std::sqrt(d * d - r * r);
+        const int y = h / 2;
+        int worst = 0, steepest = 0, flatSteepest = 0, previous = -1, flatPrevious = -1;
+        for (int x = int(w / 2.0 - 0.9 * disc); x < int(w / 2.0 + 0.9 * disc); ++x) {
+            const Ray ray = pixelRay(camera, x + 0.5, y + 0.5, w, h);
+            // The ray meets the true sphere at t = −b − √(b² − c) (a unit direction).
+            const double b = ray.origin.dot(ray.direction), c = ray.origin.squaredNorm() - r * r;
+            if (b * b - c <= 0)
+                continue;
+            const Eigen::Vector3d n =
+                (ray.origin + (-b - std::sqrt(b * b - c)) * ray.direction).normalized();
+            const double cosine = n.dot(l);
+            if (cosine < 0.05) {
+                previous = flatPrevious = -1;
+                continue;
+            }
+            const int level = qGreen(smooth.pixel(x, y)), flatLevel = qGreen(flat.pixel(x, y));
+            worst = std::max(worst, int(std::abs(level - 255 * cosine)));
+            if (previous >= 0) {
+                steepest = std::max(steepest, std::abs(level - previous));
+                flatSteepest = std::max(flatSteepest, std::abs(flatLevel - flatPrevious));
+            }
+            previous = level;
+            flatPrevious = flatLevel;
+        }
+        qInfo("smooth: %d levels from the cosine at worst, steps of %d at most; flat: steps of %d",
+              worst, steepest, flatSteepest);
+        QVERIFY2(worst <= 6, qPrintable(QString("%1 levels from the cosine").arg(worst)));
+        QVERIFY2(steepest <= 4, qPrintable(QString("a step of %1 levels").arg(steepest)));
+        QVERIFY2(flatSteepest >= 20, qPrintable(QString("flat: steps of %1").arg(flatSteepest)));
+    }
+
+    // Normals for smooth shading: a vertex shared by faces within the crease angle gets their
+    // area-weighted mean; across a sharper edge each side keeps its own (a box stays a box).
+    void creaseAngleKeepsHardEdges()
+    {
+        // Two triangles folded by 30° along the X axis, and a cube corner's three faces at 90°.
+        const float c = float(std::cos(std::numbers::pi / 6)),
+                    s = float(std::sin(std::numbers::pi / 6));
+        const std::vector<Eigen::Vector3f> fold = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -c, s}};
+        const std::vector<std::array<std::uint32_t, 3>> triangles = {{0, 1, 2}, {0, 3, 1}};
+        const ShadedMesh smooth = withSmoothNormals(fold, triangles, 40);
+        QCOMPARE(smooth.positions.size(), size_t(4)); // shared: one normal per vertex
+        const Eigen::Vector3f mean = Eigen::Vector3f(0, s, 1 + c).normalized();
+        QVERIFY((smooth.normals[smooth.indices[0]] - mean).norm() < 1e-5f);
+        const ShadedMesh hard = withSmoothNormals(fold, triangles, 20);
+        QCOMPARE(hard.positions.size(), size_t(6)); // the fold's two vertices split
+        QVERIFY((hard.normals[hard.indices[0]] - Eigen::Vector3f::UnitZ()).norm() < 1e-5f);
+        QVERIFY((hard.normals[hard.indices[3]] - Eigen::Vector3f(0, s, c)).norm() < 1e-5f);
+    }
+
+    // A box at a known height casts its shadow where the light's direction puts it: seen from
+    // above, the dark patch on the floor is the box's corners moved along −l to the floor,
+    // p − (p_z / l_z) l, projected by the camera (within 2 px), away from the box itself.
+    void shadowFallsWhereTheLightPutsIt()
+    {
+        scene::Scene s;
+        s.planes.push_back({});
+        scene::Body box;
+        box.pose.position = {0, 0, 0.5};
+        box.placeholderSize = Eigen::Vector3d::Constant(0.2);
+        s.bodies.push_back(box);
+        const Eigen::Vector3d l = Eigen::Vector3d(0.5, 0.3, 1).normalized();
+        RenderStyle style = bareStyle();
+        style.showFloor = true;
+        style.floor = style.floorGrid = Colour::rgb(200, 200, 200);
+        style.lights = {
+            {l, Eigen::Vector3f::Constant(0.5f), Eigen::Vector3f::Ones(), Eigen::Vector3f::Zero()}};
+        style.material.specular = 0;
+        style.shadows = true;
+        Camera camera = sideCamera(3, 30);
+        camera.elevationDegrees = 90;
+        const QImage image = draw(s, camera, style);
+        QVERIFY(!image.isNull());
+        // Shadow: grey pixels much darker than the lit floor; the box is green.
+        const int floorLevel = qRed(image.pixel(5, 5));
+        Coverage shadow;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x) {
+                const QRgb p = image.pixel(x, y);
+                if (qRed(p) < floorLevel - 40 && std::abs(qGreen(p) - qRed(p)) < 10) {
+                    shadow.left = std::min(shadow.left, x);
+                    shadow.right = std::max(shadow.right, x);
+                    shadow.top = std::min(shadow.top, y);
+                    shadow.bottom = std::max(shadow.bottom, y);
+                    ++shadow.count;
+                }
+            }
+        std::vector<Eigen::Vector3d> corners;
+        for (int i = 0; i < 8; ++i) {
+            const Eigen::Vector3d p =
+                box.pose.position +
+                Eigen::Vector3d(i & 1 ? 0.1 : -0.1, i & 2 ? 0.1 : -0.1, i & 4 ? 0.1 : -0.1);
+            corners.push_back(p - p.z() / l.z() * l);
+        }
+        compareBox(shadow, projectedBox(camera, corners));
+        // Without shadows, none.
+        style.shadows = false;
+        const QImage none = draw(s, camera, style);
+        QVERIFY(test::differingPixels(image, none) >= shadow.count * 9 / 10);
+    }
+
+    // The default framing of a known scene: a box body and a sphere geom seen from the front
+    // left and above. Every corner of their bounds projects inside the frame less a margin of
+    // (1 − kFramingFill)/2 of its height and width, and touches that margin on one side
+    // (within 1 px); what is drawn lies inside.
+    void defaultFramingFillsTheFrame()
+    {
+        scene::Scene s;
+        scene::Body body;
+        body.pose.position = {0.3, -0.1, 0.9};
+        body.placeholderSize = {0.4, 0.3, 1.2};
+        s.bodies.push_back(body);
+        scene::Geom g;
+        g.radius = 0.15;
+        g.pose.position = {-0.4, 0.2, 0.15};
+        s.geoms.push_back(g);
+        const RenderStyle style = bareStyle();
+        const Eigen::AlignedBox3d bounds = sceneBounds(s, style);
+        Camera camera = sideCamera(50, 30);
+        camera.azimuthDegrees = 30;
+        camera.elevationDegrees = 15;
+        frameBox(camera, bounds, double(kWidth) / kHeight);
+        QVERIFY((camera.target - bounds.center()).norm() < 1e-12);
+        std::vector<Eigen::Vector3d> corners;
+        for (int i = 0; i < 8; ++i)
+            corners.push_back(bounds.corner(Eigen::AlignedBox3d::CornerType(i)));
+        const QRectF box = projectedBox(camera, corners);
+        const double mx = (1 - kFramingFill) / 2 * kWidth, my = (1 - kFramingFill) / 2 * kHeight;
+        const double slack = std::min({box.left() - mx, kWidth - mx - box.right(), box.top() - my,
+                                       kHeight - my - box.bottom()});
+        QVERIFY2(slack > -1e-6 && slack < 1,
+                 qPrintable(QString("the nearest edge is %1 px inside the margin").arg(slack)));
+        const Coverage drawn = coverage(draw(s, camera, style));
+        QVERIFY(!drawn.empty());
+        QVERIFY(drawn.left >= box.left() - 1 && drawn.right + 1 <= box.right() + 1);
+        QVERIFY(drawn.top >= box.top() - 1 && drawn.bottom + 1 <= box.bottom() + 1);
+        // The model spans most of the frame's height or width.
+        QVERIFY(std::max((drawn.bottom - drawn.top) / double(kHeight),
+                         (drawn.right - drawn.left) / double(kWidth)) > 0.6);
+    }
+
     // A fixed scene: a mesh body, each geom type, a wrapped muscle, a reporter and the floor,
-    // against its committed golden image.
+    // against its committed golden images in GaitSym 2014's look and in the default one.
     void goldenScene()
     {
         QTemporaryDir dir;
@@ -694,6 +901,11 @@ private slots:
         const QImage image = draw(s, camera, style);
         QVERIFY(!image.isNull());
         checkGolden(image, "scene.png");
+        // The same scene in the default look: smooth, ivory, shadowed, under a sky.
+        RenderStyle publication;
+        publication.strapRadius = 0.01;
+        publication.reporterRadius = 0.02;
+        checkGolden(draw(s, camera, publication), "scene-default.png");
     }
 };
 
