@@ -1065,6 +1065,7 @@ void MainWindow::applyPreferences(const Preferences &preferences)
 {
     m_preferences = preferences;
     m_preferences.applyTo(m_viewport->style());
+    m_viewport->setSamples(m_preferences.samples);
     m_viewport->camera().fieldOfViewDegrees = m_preferences.cameraFieldOfView;
     m_viewport->setPreferYUp(m_preferences.yUp);
     m_viewport->style().cursorRadius = m_preferences.cursorRadius;

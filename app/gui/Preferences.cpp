@@ -54,6 +54,10 @@ Preferences Preferences::load()
     p.moviePath = s.value("MoviePath", p.moviePath).toString();
     p.bodyOpacity = std::clamp(s.value("BodyOpacity", p.bodyOpacity).toDouble(), 0.0, 1.0);
     p.plotInterval = std::max(0.0, s.value("PlotInterval", p.plotInterval).toDouble());
+    p.smoothShading = s.value("SmoothShading", p.smoothShading).toBool();
+    p.shadows = s.value("Shadows", p.shadows).toBool();
+    p.sky = s.value("Sky", p.sky).toBool();
+    p.samples = std::clamp(s.value("Multisampling", p.samples).toInt(), 0, 16);
     return p;
 }
 
@@ -81,6 +85,10 @@ void Preferences::save() const
     s.setValue("MoviePath", moviePath);
     s.setValue("BodyOpacity", bodyOpacity);
     s.setValue("PlotInterval", plotInterval);
+    s.setValue("SmoothShading", smoothShading);
+    s.setValue("Shadows", shadows);
+    s.setValue("Sky", sky);
+    s.setValue("Multisampling", samples);
 }
 
 void Preferences::applyTo(render::RenderStyle &style) const
@@ -95,6 +103,10 @@ void Preferences::applyTo(render::RenderStyle &style) const
     style.jointAxisSize = jointAxisSize;
     style.geomForceScale = geomForceScale;
     style.strapRadius = strapRadius;
+    style.shading = smoothShading ? render::Shading::Smooth : render::Shading::Flat;
+    style.shadows = shadows;
+    style.sky = sky;
+    style.samples = samples;
 }
 
 PreferencesDialog::PreferencesDialog(const Preferences &preferences, QWidget *parent)
@@ -130,6 +142,16 @@ void PreferencesDialog::fill()
     yUp->setChecked(p.yUp);
     connect(yUp, &QCheckBox::toggled, this, [&p](bool on) { p.yUp = on; });
     m_form->addRow("Up axis", yUp);
+    auto check = [&](const char *label, const char *text, bool &value) {
+        auto *box = new QCheckBox(text);
+        box->setObjectName(QString(label).remove(' '));
+        box->setChecked(value);
+        connect(box, &QCheckBox::toggled, this, [&value](bool on) { value = on; });
+        m_form->addRow(label, box);
+    };
+    check("Shading", "Smooth (off: every triangle flat, as GaitSym 2014)", p.smoothShading);
+    check("Shadows", "Shadows on the floor", p.shadows);
+    check("Sky", "A sky behind the floor (off: the background colour)", p.sky);
     auto *graphics = new QLineEdit(p.graphicsPath);
     connect(graphics, &QLineEdit::textChanged, this,
             [&p](const QString &t) { p.graphicsPath = t; });
@@ -193,6 +215,7 @@ void PreferencesDialog::fill()
     opacityRow->addWidget(opacityValue);
     m_form->addRow("Body opacity", opacityRow);
     integer("Steps between displayed frames", p.stride, 1, 1000000);
+    integer("Multisampling (samples, from the next start)", p.samples, 0, 16);
     integer("Image width", p.imageWidth, 16, 16384);
     integer("Image height", p.imageHeight, 16, 16384);
     auto *movie = new QLineEdit(p.moviePath);

@@ -16,7 +16,8 @@ namespace gaitsym::gui {
 struct Preferences {
     bool yUp = false;     // YUp: the up axis when the model does not say
     QString graphicsPath; // GraphicsPath: searched first for meshes
-    QColor background{255, 255, 255}, body{0, 255, 0}, strap{255, 0, 0}, geom{255, 255, 0, 128},
+    // Bodies ivory, as bone (GaitSym 2014: green).
+    QColor background{255, 255, 255}, body{232, 222, 200}, strap{255, 0, 0}, geom{255, 255, 0, 128},
         reporter{255, 128, 0}, floor{205, 205, 200};
     double jointAxisSize = 0.05; // JointX
     double geomForceScale = 0.00001;
@@ -30,6 +31,10 @@ struct Preferences {
     QString moviePath = "Movie"; // MoviePath: under the model's folder unless absolute
     double bodyOpacity = 1;      // BodyOpacity: 1 opaque; less shows what is inside bodies
     double plotInterval = 1e-3;  // PlotInterval: simulated seconds between plotted samples
+    bool smoothShading = true;   // SmoothShading: false draws every triangle flat (GaitSym 2014)
+    bool shadows = true;         // Shadows: the key light's shadows on the floor
+    bool sky = true;             // Sky: a gradient behind the floor instead of the background
+    int samples = 4;             // Multisampling: samples per pixel (from the next window)
 
     static Preferences load();
     void save() const;

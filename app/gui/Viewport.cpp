@@ -6,6 +6,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -53,6 +54,15 @@ void Viewport::initializeGL()
     if (!m_renderer.initialise(resolve, context(), error))
         m_error = QString::fromStdString(error);
     connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::cleanup);
+}
+
+void Viewport::setSamples(int samples)
+{
+    if (context())
+        return;
+    QSurfaceFormat f = format();
+    f.setSamples(samples);
+    setFormat(f);
 }
 
 QString Viewport::glDescription() const

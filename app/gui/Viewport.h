@@ -34,6 +34,9 @@ public:
     QString glDescription() const;
     int framesDrawn() const { return m_framesDrawn; }
 
+    // Multisampling: samples per pixel. Takes effect before the view is first shown (the
+    // OpenGL context is made then), so a change applies from the next start.
+    void setSamples(int samples);
     // Y up for models that do not set GLOBAL YUp (the preference).
     void setPreferYUp(bool yUp) { m_preferYUp = yUp; }
     // Aims the camera at the scene's drawn bodies and geoms from the current direction.

@@ -373,7 +373,9 @@ private slots:
     void framesOfTheExampleModel()
     {
         QTemporaryDir dir;
-        const Run r = runGaitsym({"--frames", "out", "--fps", "5", "--size", "320x240"}, dir.path());
+        const Run r = runGaitsym(
+            {"--frames", "out", "--fps", "5", "--size", "320x240", "--body-colour", "00ff00"},
+            dir.path());
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.err.contains("wrote 16 frames to out"), qPrintable(r.err));
         const QStringList files = QDir(dir.filePath("out")).entryList({"*.png"}, QDir::Files);
@@ -384,15 +386,15 @@ private slots:
             const QImage image(dir.filePath("out/" + file), "PNG");
             QVERIFY2(!image.isNull(), qPrintable(file));
             QCOMPARE(image.size(), QSize(320, 240));
-            // Not blank: the sky's white, the floor, and the green bodies are all there.
-            int green = 0, white = 0;
+            // Not blank: the blue sky, the floor, and the bodies in --body-colour's green.
+            int green = 0, sky = 0;
             for (int y = 0; y < image.height(); ++y)
                 for (int x = 0; x < image.width(); ++x) {
                     const QRgb p = image.pixel(x, y);
                     green += qGreen(p) > qRed(p) + 60 && qGreen(p) > qBlue(p) + 60;
-                    white += qRed(p) > 250 && qGreen(p) > 250 && qBlue(p) > 250;
+                    sky += qBlue(p) > qRed(p) + 10 && qBlue(p) > qGreen(p);
                 }
-            QVERIFY2(green > 200 && white > 1000, qPrintable(file));
+            QVERIFY2(green > 200 && sky > 1000, qPrintable(file));
         }
         // The hopper leaves the ground: its frames are not all the same picture.
         QVERIFY(QImage(dir.filePath("out/frame000000.png")) !=

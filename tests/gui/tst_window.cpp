@@ -2,6 +2,7 @@
 // keys: every feature reachable, shortcuts that do not collide, no edit lost without a question,
 // the editor never older than its file, framing where the meshes are, plots by simulated time,
 // Follow kept across rebuilds, and the smaller things a user notices first.
+#include "Bounds.h"
 #include "GuiTestSupport.h"
 #include "PlotDock.h"
 
@@ -658,10 +659,22 @@ private slots:
         QVERIFY2(
             (c.target - centre).norm() < 1e-6,
             qPrintable(QString("%1 %2 %3").arg(c.target.x()).arg(c.target.y()).arg(c.target.z())));
-        // 0.2 m across fills 60 % of the picture's height.
-        const double expected = 0.2 / 0.6 / (2 * std::tan(c.fieldOfViewDegrees * M_PI / 360.0));
-        QVERIFY2(std::abs(c.distance - expected) < 1e-6,
-                 qPrintable(QString("%1 m, not %2 m").arg(c.distance).arg(expected)));
+        // The mesh's box, 0.2 m across, fills the viewport but for render::kFramingFill's
+        // margin: every corner inside it, one on it (within a pixel).
+        const int width = w.viewport()->width(), height = w.viewport()->height();
+        const double mx = (1 - render::kFramingFill) / 2 * width,
+                     my = (1 - render::kFramingFill) / 2 * height;
+        double slack = 1e30;
+        for (int i = 0; i < 8; ++i) {
+            const Eigen::Vector3d corner =
+                centre +
+                Eigen::Vector3d(i & 1 ? 0.1 : -0.1, i & 2 ? 0.1 : -0.1, i & 4 ? 0.1 : -0.1);
+            const Eigen::Vector2d p = c.project(corner, width, height);
+            slack =
+                std::min({slack, p.x() - mx, width - mx - p.x(), p.y() - my, height - my - p.y()});
+        }
+        QVERIFY2(slack > -1e-3 && slack < 1,
+                 qPrintable(QString("the nearest corner is %1 px inside the margin").arg(slack)));
         QVERIFY(openAndWait(w, kExample));
     }
 
@@ -1051,7 +1064,8 @@ private slots:
                      "wrap.xml:9:1: note: MUSCLE \"Wrap\": GaitSym 2014's computation is used"),
                  qPrintable(w.statusList()->item(1)->text()));
         QVERIFY(openAndWait(w, kExample));
-        QVERIFY(w.statusList()->item(0)->text().contains("0 note(s); corrections: mac-start-fibre"));
+        QVERIFY(
+            w.statusList()->item(0)->text().contains("0 note(s); corrections: mac-start-fibre"));
     }
 };
 

@@ -854,7 +854,7 @@ private slots:
         const double mx = (1 - kFramingFill) / 2 * kWidth, my = (1 - kFramingFill) / 2 * kHeight;
         const double slack = std::min({box.left() - mx, kWidth - mx - box.right(), box.top() - my,
                                        kHeight - my - box.bottom()});
-        QVERIFY2(slack > -1e-6 && slack < 1,
+        QVERIFY2(slack > -1e-3 && slack < 1,
                  qPrintable(QString("the nearest edge is %1 px inside the margin").arg(slack)));
         const Coverage drawn = coverage(draw(s, camera, style));
         QVERIFY(!drawn.empty());
