@@ -34,6 +34,10 @@ for s in /usr/lib/llvm-14/bin/llvm-symbolizer /usr/bin/llvm-symbolizer-14; do
 done
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
+# Mesa's shader disk cache writes new shaders from a thread of its own that is still at work
+# when a short drawing run exits, and LeakSanitizer's thread tracer crashes on it (signal 11 in
+# the tracer, not a finding in our code); the sanitizer run tests our code, not Mesa's cache.
+export MESA_SHADER_CACHE_DISABLE=true
 ctest --test-dir build-asan --output-on-failure -j "$JOBS"
 phase "tests (clang, ASan+UBSan)"
 
