@@ -8,19 +8,30 @@
 namespace gaitsym {
 
 ElementReader::ElementReader(const XmlElement &element, DiagnosticList &diagnostics,
-                             const ParseLimits &limits)
+                             const ParseLimits &limits, AttributeObserver *observer)
     : m_element(element), m_diagnostics(diagnostics), m_limits(limits),
-      m_used(element.attributes.size(), false)
+      m_used(element.attributes.size(), false), m_observer(observer)
 {
     for (const auto &a : element.attributes)
         if (iequals(a.name, "ID")) {
             m_id = trim(a.value);
             break;
         }
+    if (m_observer) {
+        // The first match wins, as in find().
+        for (auto it = element.attributes.rbegin(); it != element.attributes.rend(); ++it) {
+            if (iequals(it->name, "Type"))
+                m_type = trim(it->value);
+            else if (iequals(it->name, "Strap"))
+                m_strap = trim(it->value);
+        }
+    }
 }
 
 const XmlAttribute *ElementReader::find(const std::string &attribute)
 {
+    if (m_observer)
+        m_observer->attributeAsked({m_element.name, m_id, m_type, m_strap, attribute});
     for (size_t i = 0; i < m_element.attributes.size(); ++i) {
         if (iequals(m_element.attributes[i].name, attribute)) {
             m_used[i] = true;

@@ -15,10 +15,28 @@ namespace gaitsym {
 
 enum class Need { Optional, Required };
 
+// One attribute a parser asked an element for (by find, has, accept or a getter), with the
+// element's raw Type and Strap values (empty when it has none).
+struct AttributeRequest {
+    const std::string &element;
+    const std::string &id;
+    const std::string &type;
+    const std::string &strap;
+    const std::string &attribute;
+};
+
+// Told of every attribute request while a file is parsed (ParseOptions::attributeObserver);
+// the attribute-schema test holds the parser against AttributeSchema with it.
+class AttributeObserver {
+public:
+    virtual ~AttributeObserver() = default;
+    virtual void attributeAsked(const AttributeRequest &request) = 0;
+};
+
 class ElementReader {
 public:
     ElementReader(const XmlElement &element, DiagnosticList &diagnostics,
-                  const ParseLimits &limits);
+                  const ParseLimits &limits, AttributeObserver *observer = nullptr);
 
     const std::string &name() const { return m_element.name; }
     const std::string &id() const { return m_id; }
@@ -64,6 +82,8 @@ private:
     const ParseLimits &m_limits;
     std::vector<bool> m_used;
     std::string m_id;
+    AttributeObserver *m_observer;
+    std::string m_type, m_strap; // read only for the observer
 };
 
 } // namespace gaitsym

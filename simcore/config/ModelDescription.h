@@ -16,6 +16,8 @@
 
 namespace gaitsym {
 
+class AttributeObserver;
+
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 enum class StepType { WorldStep, QuickStep };
@@ -328,6 +330,7 @@ struct ParseOptions {
     MeshLimits meshLimits;
     std::optional<double> sanityTolerance; // overrides IOCONTROL SanityCheckTolerance
     std::optional<CorrectionSet> corrections; // --corrections: overrides GLOBAL Corrections
+    AttributeObserver *attributeObserver = nullptr; // told of every attribute asked for
 };
 
 // Reads and checks a model file. Never throws for bad input: problems are in the returned

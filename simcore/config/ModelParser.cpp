@@ -29,7 +29,7 @@ void parseDocument(ModelDescription &model, const ParseOptions &options)
             continue;
         }
         global = &e;
-        ElementReader reader(e, model.diagnostics, options.limits);
+        ElementReader reader(e, model.diagnostics, options.limits, options.attributeObserver);
         parseGlobal(ctx, reader);
         reader.reportUnused();
     }
@@ -45,7 +45,7 @@ void parseDocument(ModelDescription &model, const ParseOptions &options)
         ctx.conversionStepSize = 0;
     for (size_t i = 0; i < doc.elements.size(); ++i) {
         const XmlElement &e = doc.elements[i];
-        ElementReader reader(e, model.diagnostics, options.limits);
+        ElementReader reader(e, model.diagnostics, options.limits, options.attributeObserver);
         const int errorsBefore = model.diagnostics.errorCount();
         if (e.name == "GLOBAL") {
             ctx.conversionStepSize = ctx.integrationStepSize;
