@@ -1,5 +1,6 @@
 # simcore: config -> description -> running world. No GUI, no OpenGL.
 add_library(simcore STATIC
+    config/AttributeSchema.cpp
     config/CorrectionNotes.cpp
     config/Corrections.cpp
     config/Diagnostics.cpp
