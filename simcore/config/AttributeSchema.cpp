@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <iterator>
 
 namespace gaitsym {
 
@@ -821,43 +822,15 @@ bool isAlwaysWritten(const AttributeDescription &attribute)
 
 const char *valueKindName(ValueKind kind)
 {
-    switch (kind) {
-    case K::Identifier:
-        return "identifier";
-    case K::Text:
-        return "text";
-    case K::FileName:
-        return "file name";
-    case K::Number:
-        return "number";
-    case K::NumberOrInfinity:
-        return "number or infinity";
-    case K::PositiveNumber:
-        return "positive number";
-    case K::Angle:
-        return "angle";
-    case K::Integer:
-        return "whole number";
-    case K::Boolean:
-        return "boolean";
-    case K::Restitution:
-        return "boolean or restitution";
-    case K::Choice:
-        return "choice";
-    case K::Reference:
-        return "reference";
-    case K::Vector3:
-        return "three numbers";
-    case K::NumberList:
-        return "list of numbers";
-    case K::Point:
-        return "point";
-    case K::Direction:
-        return "direction";
-    case K::Orientation:
-        return "orientation";
-    }
-    return "value";
+    // In the order of ValueKind.
+    static const char *const names[] = {
+        "identifier",      "text",         "file name",       "number",
+        "number or infinity", "positive number", "angle",     "whole number",
+        "boolean",         "boolean or restitution", "choice", "reference",
+        "three numbers",   "list of numbers", "point",        "direction",
+        "orientation"};
+    static_assert(std::size(names) == size_t(ValueKind::Orientation) + 1);
+    return names[size_t(kind)];
 }
 
 } // namespace gaitsym
