@@ -452,18 +452,12 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
         } else if (a == "--ignore-warning") {
             if (!take("name"))
                 return fail(a + " needs a warning name");
-            std::string list = value;
-            std::replace(list.begin(), list.end(), ',', ' ');
-            for (const std::string &name : tokenize(list)) {
-                if (!isPlausibilityCheckName(name)) {
-                    std::string known;
-                    for (const auto &n : plausibilityCheckNames())
-                        known += (known.empty() ? "" : ", ") + n;
-                    return fail(a + ": unknown warning name \"" + name + "\"; expected one of " +
-                                known);
-                }
-                o.ignoredWarnings.push_back(name);
-            }
+            std::string unknown;
+            const auto names = checkNameList(value, unknown);
+            if (!unknown.empty())
+                return fail(a + ": unknown warning name \"" + unknown + "\"; expected one of " +
+                            checkNamesText());
+            o.ignoredWarnings.insert(o.ignoredWarnings.end(), names.begin(), names.end());
         } else if (a == "--plausible-density") {
             std::string list = take("min,max") ? value : std::string();
             std::replace(list.begin(), list.end(), ',', ' ');

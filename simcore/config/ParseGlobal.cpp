@@ -154,22 +154,15 @@ void parseIoControl(ParseContext &ctx, ElementReader &r)
 {
     if (auto v = r.boolean("OldStyleInputs", Need::Optional))
         ctx.oldStyleInputs = *v;
-    if (auto names = r.text("IgnoreWarnings", Need::Optional)) {
-        std::string list = *names;
-        std::replace(list.begin(), list.end(), ',', ' ');
-        for (const std::string &name : tokenize(list)) {
-            if (!isPlausibilityCheckName(name)) {
-                std::string known;
-                for (const auto &n : plausibilityCheckNames())
-                    known += (known.empty() ? "" : ", ") + n;
-                r.warning("IgnoreWarnings",
-                          "unknown warning name \"" + name + "\": expected some of " + known);
-                continue;
-            }
+    if (auto text = r.text("IgnoreWarnings", Need::Optional)) {
+        std::string unknown;
+        for (const std::string &name : checkNameList(*text, unknown))
             if (std::find(ctx.model.ignoredWarnings.begin(), ctx.model.ignoredWarnings.end(),
                           name) == ctx.model.ignoredWarnings.end())
                 ctx.model.ignoredWarnings.push_back(name);
-        }
+        if (!unknown.empty())
+            r.warning("IgnoreWarnings", "unknown warning name \"" + unknown +
+                                            "\": expected some of " + checkNamesText());
     }
     if (auto left = r.text("SanityCheckLeft", Need::Optional)) {
         ctx.model.sanityCheckLeft = trim(*left);

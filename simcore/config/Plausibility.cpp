@@ -445,6 +445,31 @@ bool isPlausibilityCheckName(const std::string &name)
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+std::vector<std::string> checkNameList(const std::string &text, std::string &unknown)
+{
+    std::string list = text;
+    std::replace(list.begin(), list.end(), ',', ' ');
+    std::vector<std::string> names;
+    unknown.clear();
+    for (const std::string &name : tokenize(list)) {
+        if (!isPlausibilityCheckName(name)) {
+            if (unknown.empty())
+                unknown = name;
+        } else if (std::find(names.begin(), names.end(), name) == names.end()) {
+            names.push_back(name);
+        }
+    }
+    return names;
+}
+
+std::string checkNamesText()
+{
+    std::string text;
+    for (const auto &n : plausibilityCheckNames())
+        text += (text.empty() ? "" : ", ") + n;
+    return text;
+}
+
 void checkPlausibility(const ModelDescription &model, const PlausibilityLimits &limits,
                        const PlausibilityInputs &inputs, DiagnosticList &out)
 {

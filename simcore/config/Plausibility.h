@@ -32,6 +32,11 @@ struct PlausibilityLimits {
 // The checks' names, as IgnoreWarnings and --ignore-warning take them.
 const std::vector<std::string> &plausibilityCheckNames();
 bool isPlausibilityCheckName(const std::string &name);
+// The names in a list separated by spaces and/or commas, as IgnoreWarnings and
+// --ignore-warning give them; the first unknown one in `unknown` (empty when all are known).
+std::vector<std::string> checkNameList(const std::string &text, std::string &unknown);
+// The checks' names separated by commas, for messages.
+std::string checkNamesText();
 
 // What the checks need besides the model and the limits.
 struct PlausibilityInputs {
