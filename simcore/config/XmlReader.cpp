@@ -59,6 +59,22 @@ qsizetype findAttribute(const QString &text, qsizetype begin, qsizetype end, con
     }
 }
 
+// The raw value of the attribute whose name starts at `nameBegin`: after '=' and the opening
+// quote, up to the matching quote (an attribute value cannot hold its own quote character).
+TextRange valueRange(const QString &text, qsizetype nameBegin, qsizetype nameLength,
+                     qsizetype end)
+{
+    qsizetype pos = nameBegin + nameLength;
+    while (pos < end && (isXmlSpace(text[pos]) || text[pos] == QLatin1Char('=')))
+        ++pos;
+    if (pos >= end || (text[pos] != QLatin1Char('"') && text[pos] != QLatin1Char('\'')))
+        return {};
+    const qsizetype close = text.indexOf(text[pos], pos + 1);
+    if (close < 0 || close >= end)
+        return {};
+    return {pos + 1, close};
+}
+
 // At most 40 bytes of a long name or value for a message, cut at a character boundary.
 std::string excerpt(const std::string &text)
 {
@@ -172,6 +188,7 @@ XmlDocument readXmlText(const std::string &bytes, const std::string &fileName,
     std::vector<std::pair<std::string, SourceLocation>> open; // the elements not yet closed
     bool warnedNesting = false;
     std::int64_t count = 0;
+    bool elementOpen = false; // a child of the root was opened and not yet closed
     while (!xml.atEnd()) {
         QXmlStreamReader::TokenType token = xml.readNext();
         if (token == QXmlStreamReader::StartElement) {
@@ -214,15 +231,21 @@ XmlDocument readXmlText(const std::string &bytes, const std::string &fileName,
                 XmlElement element;
                 element.name = name;
                 element.location = where;
+                element.startTag = {begin, end};
+                element.range = {begin, end};
                 for (const QXmlStreamAttribute &a : xml.attributes()) {
                     XmlAttribute attribute;
-                    attribute.name = a.qualifiedName().toString().toStdString();
+                    const QString qualified = a.qualifiedName().toString();
+                    attribute.name = qualified.toStdString();
                     attribute.value = a.value().toString().toStdString();
-                    attribute.location = lines.locate(
-                        fileName, findAttribute(text, begin, end, a.qualifiedName().toString()));
+                    const qsizetype at = findAttribute(text, begin, end, qualified);
+                    attribute.location = lines.locate(fileName, at);
+                    attribute.nameRange = {at, at + qualified.size()};
+                    attribute.valueRange = valueRange(text, at, qualified.size(), end);
                     element.attributes.push_back(std::move(attribute));
                 }
                 doc.elements.push_back(std::move(element));
+                elementOpen = true;
                 warnedNesting = false;
             } else if (depth == 3 && !warnedNesting) {
                 warnedNesting = true;
@@ -231,6 +254,11 @@ XmlDocument readXmlText(const std::string &bytes, const std::string &fileName,
                                     "ignored");
             }
         } else if (token == QXmlStreamReader::EndElement) {
+            // A child of the root ends after its end tag ("/>" is reported here too).
+            if (depth == 2 && elementOpen) {
+                doc.elements.back().range.end = qsizetype(xml.characterOffset());
+                elementOpen = false;
+            }
             --depth;
             if (!open.empty())
                 open.pop_back();

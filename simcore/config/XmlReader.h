@@ -24,10 +24,19 @@ struct ParseLimits {
     std::int64_t maxValueLength = 64LL * 1024 * 1024;
 };
 
+// Where something stands in the text, in UTF-16 code units of the decoded file from its
+// start (QString and QTextDocument positions, for a text with '\n' line ends): [begin, end).
+struct TextRange {
+    std::int64_t begin = -1, end = -1;
+    bool valid() const { return begin >= 0 && end >= begin; }
+};
+
 struct XmlAttribute {
     std::string name;
     std::string value;
     SourceLocation location;
+    TextRange nameRange;
+    TextRange valueRange; // the raw value between the quotes, entities not replaced
 };
 
 // One child element of the root. Nested content is not part of the format and is reported.
@@ -35,6 +44,8 @@ struct XmlElement {
     std::string name;
     SourceLocation location;
     std::vector<XmlAttribute> attributes;
+    TextRange range;    // from its '<' to after its "/>" or its end tag
+    TextRange startTag; // from its '<' to after the start tag's '>'
 };
 
 struct XmlDocument {

@@ -4,6 +4,7 @@
 #include "TestRegistry.h"
 
 #include "config/StringGrammar.h"
+#include "config/XmlReader.h"
 
 #include <cmath>
 
@@ -371,6 +372,38 @@ private slots:
         QCOMPARE(muscles("ugm-heat").diagnostics.noteCount(), 1);
         QCOMPARE(muscles("all").diagnostics.noteCount(), 0);
         QCOMPARE(muscles("ALL").corrections, CorrectionSet::all());
+    }
+
+    // The reader records where each element and each attribute's raw value stand in the text
+    // (UTF-16 positions), for the window's edits of the model text.
+    void textRangesOfElementsAndRawValues()
+    {
+        const std::string text =
+            "<?xml version=\"1.0\"?>\n<!-- <BODY ID=\"Commented\"/> -->\n<GAITSYMODE>\n"
+            "<IOCONTROL OldStyleInputs = 'false' />\n"
+            "<GLOBAL Name=\"a &amp; b\"   Other=\"x\"></GLOBAL>\n"
+            "<BODY ID=\"Bé\" Mass=\"2\"/></GAITSYMODE>\n";
+        DiagnosticList diagnostics;
+        const XmlDocument doc = readXmlText(text, "t.xml", ParseLimits(), diagnostics);
+        QVERIFY(!diagnostics.hasErrors());
+        QCOMPARE(doc.elements.size(), size_t(3));
+        const QString q = QString::fromStdString(text);
+        auto at = [&](const TextRange &r) {
+            return r.valid() ? q.mid(qsizetype(r.begin), qsizetype(r.end - r.begin)) : QString("?");
+        };
+        QCOMPARE(at(doc.elements[0].range), QString("<IOCONTROL OldStyleInputs = 'false' />"));
+        QCOMPARE(at(doc.elements[0].attributes[0].nameRange), QString("OldStyleInputs"));
+        QCOMPARE(at(doc.elements[0].attributes[0].valueRange), QString("false"));
+        QCOMPARE(at(doc.elements[1].range),
+                 QString("<GLOBAL Name=\"a &amp; b\"   Other=\"x\"></GLOBAL>"));
+        QCOMPARE(at(doc.elements[1].startTag), QString("<GLOBAL Name=\"a &amp; b\"   Other=\"x\">"));
+        // The raw text, entity and all; the value is the decoded one.
+        QCOMPARE(at(doc.elements[1].attributes[0].valueRange), QString("a &amp; b"));
+        QCOMPARE(doc.elements[1].attributes[0].value, std::string("a & b"));
+        QCOMPARE(at(doc.elements[1].attributes[1].valueRange), QString("x"));
+        // Positions count UTF-16 code units, as the editor does: after "é" they still line up.
+        QCOMPARE(at(doc.elements[2].range), QString::fromUtf8("<BODY ID=\"Bé\" Mass=\"2\"/>"));
+        QCOMPARE(at(doc.elements[2].attributes[1].valueRange), QString("2"));
     }
 };
 
