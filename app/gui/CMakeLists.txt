@@ -1,6 +1,9 @@
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
     EditorPanel.cpp
+    editing/ElementDialog.cpp
+    editing/ElementPlacement.cpp
+    editing/ModelEditing.cpp
     editing/ModelTextEdits.cpp
     MainWindow.cpp
     ModelDocument.cpp

@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "editing/ModelEditing.h"
 #include "editing/ModelTextEdits.h"
 
 #include "config/Corrections.h"
@@ -198,6 +199,8 @@ void MainWindow::buildEditMenu()
     redo->setEnabled(false);
     connect(m_editor, &QPlainTextEdit::undoAvailable, undo, &QAction::setEnabled);
     connect(m_editor, &QPlainTextEdit::redoAvailable, redo, &QAction::setEnabled);
+    buildElementCommands();
+    m_modelEditing->setUndoActions(undo, redo);
     edit->addSeparator();
     connect(addWithKeys(edit, "&Find…", standardKeys(QKeySequence::Find, "Ctrl+F")),
             &QAction::triggered, m_editorPanel, &EditorPanel::showFindBar);
@@ -249,7 +252,8 @@ void MainWindow::ignoreSelectedWarning()
 void MainWindow::buildMenus()
 {
     QMenu *file = menuBar()->addMenu("&File");
-    // Ctrl+N (the platform's New) is left for a new empty model.
+    connect(addWithKeys(file, "&New", standardKeys(QKeySequence::New, "Ctrl+N")),
+            &QAction::triggered, this, &MainWindow::newModel);
     file->addAction("New from &Geometry…", QKeySequence("Ctrl+Shift+N"), this,
                     &MainWindow::newFromGeometryDialog);
     connect(addWithKeys(file, "&Open…", standardKeys(QKeySequence::Open)), &QAction::triggered,
@@ -586,7 +590,7 @@ void MainWindow::stepFrame()
 void MainWindow::restartSimulation()
 {
     // The simulation thread rebuilds only a model it has (one load has succeeded).
-    if (m_loadsCompleted == 0)
+    if (m_loadsCompleted == 0 || m_modelUnloaded)
         return;
     m_pendingLoads.push_back(LoadKind::Restart);
     QMetaObject::invokeMethod(m_worker, "restart", Qt::QueuedConnection);
@@ -643,6 +647,7 @@ void MainWindow::onLoaded(const ModelInfo &info, const QList<DiagnosticItem> &it
     m_file = file;
     m_info = info;
     ++m_loadsCompleted;
+    m_modelUnloaded = false;
     if (kind == LoadKind::Open) {
         // The editor shows the file just opened (the user was asked about unsaved text).
         if (!m_document->load(m_file))
@@ -709,7 +714,14 @@ void MainWindow::onLoadFailed(const QString &file, const QList<DiagnosticItem> &
     const LoadKind kind = takePendingLoad();
     ++m_loadsFailed;
     const QString name = QFileInfo(file).fileName();
-    if (kind == LoadKind::Apply) {
+    if (kind == LoadKind::Apply && m_modelUnloaded) {
+        // File ▸ New's model while it is being built.
+        showDiagnostics(items, QString("%1 cannot run yet (%2 problem(s)); add what it lacks "
+                                       "with Model ▸ New Element")
+                                   .arg(name)
+                                   .arg(items.size()));
+        statusBar()->showMessage("The new model cannot run yet", 5000);
+    } else if (kind == LoadKind::Apply) {
         showDiagnostics(items, QString("The editor's text of %1 has %2 problem(s) and was not "
                                        "applied; the previous model is still loaded")
                                    .arg(name)
@@ -777,7 +789,8 @@ void MainWindow::onFrame(std::shared_ptr<const scene::Scene> scene, const RunSta
         m_fpsTimer.stop();
         m_fps->clear();
     }
-    if (m_needsFraming) {
+    // Framed once there is something to frame (File ▸ New's model starts empty).
+    if (m_needsFraming && scene && !scene->bodies.empty()) {
         m_viewport->frameScene();
         m_needsFraming = false;
     }
@@ -924,6 +937,85 @@ void MainWindow::newFromGeometryDialog()
         this, "New model from meshes", QString(), "Meshes (*.obj *.stl *.ply);;All (*)");
     if (!files.isEmpty())
         newFromGeometry(files);
+}
+
+void MainWindow::newModel()
+{
+    if (!m_document->maybeReplace("A new model"))
+        return;
+    // The settings of New from Geometry's template, new-style inputs (bare numbers are world
+    // coordinates) and today's corrections by name. The first BODY made becomes the
+    // DistanceTravelledBodyID and the TrackBodyID.
+    const QString text =
+        QString(R"xml(<?xml version="1.0"?>
+<!-- A new model made with GaitSym's File > New. -->
+<GAITSYMODE>
+  <IOCONTROL OldStyleInputs="false"/>
+  <GLOBAL AllowInternalCollisions="false" BMR="0" CFM="1e-10" ContactMaxCorrectingVel="100"
+          ContactSurfaceLayer="0.001" ERP="0.2" FitnessType="DistanceTravelled"
+          GravityVector="0 0 -9.81" IntegrationStepSize="1e-4" MechanicalEnergyLimit="0"
+          MetabolicEnergyLimit="0" TimeLimit="3" Corrections="%1"/>
+  <ENVIRONMENT Plane="0 0 1 0"/>
+</GAITSYMODE>
+)xml")
+            .arg(QString::fromStdString(CorrectionSet::all().text()));
+    if (m_newModelFolder.isEmpty() || !QFileInfo(m_newModelFolder).isDir()) {
+        QTemporaryDir dir(QDir::tempPath() + "/gaitsym-new-XXXXXX");
+        dir.setAutoRemove(false);
+        m_newModelFolder = dir.path();
+    }
+    QString path = m_newModelFolder + "/Untitled.xml";
+    for (int n = 2; QFileInfo::exists(path); ++n)
+        path = m_newModelFolder + QString("/Untitled%1.xml").arg(n);
+    QSaveFile out(path);
+    if (!out.open(QIODevice::WriteOnly) || out.write(text.toUtf8()) < 0 || !out.commit()) {
+        QMessageBox::warning(this, "New", "Cannot write " + path);
+        return;
+    }
+    if (!m_document->load(path))
+        return;
+    m_document->setTemporary(true);
+    m_file = QFileInfo(path).absoluteFilePath();
+    m_banner->hide();
+    // The simulation drops the previous model: this one cannot run until it has bodies.
+    m_modelUnloaded = true;
+    QMetaObject::invokeMethod(m_worker, "unload", Qt::QueuedConnection);
+    m_info = ModelInfo();
+    m_lastStatus = RunStatus();
+    m_followChoice.reset();
+    chooseFollow({}, QString());
+    m_needsFraming = true;
+    updateTitle();
+    applyEditor();
+}
+
+void MainWindow::buildElementCommands()
+{
+    ModelEditing::Hooks hooks;
+    hooks.apply = [this] { applyEditor(); };
+    hooks.dialogSetup = [this] {
+        ElementDialogSetup setup;
+        setup.fileName = m_document->path();
+        setup.graphicsRoot = m_preferences.graphicsPath;
+        setup.cursor = m_viewport->cursorPosition();
+        setup.cursorBody = m_viewport->cursorBody();
+        if (auto scene = m_viewport->currentScene())
+            for (const auto &b : scene->bodies)
+                if (QString::fromStdString(b.id) == setup.cursorBody)
+                    setup.cursorBodyPose = b.pose;
+        return setup;
+    };
+    // The element at the editor's cursor.
+    hooks.selected = [this]() -> std::optional<SelectedElement> {
+        return elementAt(m_editor->toPlainText(), m_editor->textCursor().position());
+    };
+    hooks.select = [](const SelectedElement &) {};
+    m_modelEditing = new ModelEditing(m_editor, this, hooks);
+    connect(m_modelEditing, &ModelEditing::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    if (!m_modelMenu)
+        m_modelMenu = menuBar()->addMenu("&Model");
+    m_modelEditing->addActions(m_modelMenu);
 }
 
 void MainWindow::newFromGeometry(const QStringList &meshFiles)

@@ -28,6 +28,7 @@ class QComboBox;
 namespace gaitsym::gui {
 
 class EditorPanel;
+class ModelEditing;
 class PlotDock;
 class ViewControl;
 
@@ -67,6 +68,10 @@ public:
     // values (behaviour notes 5.7), written to a temporary file and opened (after asking, when
     // the editor has unsaved changes).
     void newFromGeometry(const QStringList &meshFiles);
+    // File ▸ New: an untitled model of GLOBAL, ENVIRONMENT (a floor) and IOCONTROL, built up
+    // through the Model menu; Save asks where it goes (after asking about unsaved text).
+    void newModel();
+    ModelEditing *modelEditing() const { return m_modelEditing; }
     // Writes the model state; returns the error, or an empty string.
     QString saveModelState(const QString &path, bool world);
     // The viewport's picture as PNG (temporary file, then renamed).
@@ -201,6 +206,11 @@ private:
     QStringList m_dumpIds;
     QString m_dumpFolder; // Output Selection's folder (empty: the model file's folder)
     QString m_newModelFolder;
+    ModelEditing *m_modelEditing = nullptr;
+    // File ▸ New dropped the simulation's model; the next successful load ends that.
+    bool m_modelUnloaded = false;
+    QMenu *m_modelMenu = nullptr;
+    void buildElementCommands();
     PlotDock *m_plot = nullptr;
     ViewControl *m_viewControl = nullptr;
     QMenu *m_viewMenu = nullptr;

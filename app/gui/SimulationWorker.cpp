@@ -172,6 +172,18 @@ bool SimulationWorker::build(ModelDescription description, const QString &graphi
     return true;
 }
 
+void SimulationWorker::unload()
+{
+    m_timer->stop();
+    m_stepsToGo = 0;
+    m_sim.reset();
+    m_builder.reset();
+    m_description = ModelDescription();
+    m_ended = false;
+    m_endReason.clear();
+    emit frame(std::make_shared<scene::Scene>(), RunStatus());
+}
+
 void SimulationWorker::run()
 {
     if (!m_sim || m_ended)

@@ -74,6 +74,9 @@ public slots:
     // previous model stays.
     void load(const QString &path, const QString &graphicsRoot);
     void loadText(const QString &text, const QString &fileName, const QString &graphicsRoot);
+    // Drops the model (File ▸ New's model cannot run yet): an empty scene is sent, and run,
+    // step and restart do nothing until the next load.
+    void unload();
     void run();
     void pause();
     // Exactly n integration steps (then paused).

@@ -2,13 +2,15 @@
 # offscreen platform cannot give). Normal build only.
 if(TARGET gaitsym_gui_lib)
     find_program(XVFB_RUN xvfb-run REQUIRED)
-    add_executable(tst_gui tst_gui.cpp tst_window.cpp tst_editing.cpp GuiTestSupport.h)
+    add_executable(tst_gui tst_gui.cpp tst_window.cpp tst_editing.cpp tst_modelbuilding.cpp
+        GuiTestSupport.h)
     set_target_properties(tst_gui PROPERTIES AUTOMOC ON)
     target_link_libraries(tst_gui PRIVATE gaitsym_gui_lib simcore_meshes Qt6::Test)
     target_include_directories(tst_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/renderer)
     target_compile_definitions(tst_gui PRIVATE
         GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
         GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"
+        GAITSYM_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests"
         GAITSYM_GUI_EXECUTABLE="$<TARGET_FILE:gaitsym-gui>"
         GAITSYM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
     add_dependencies(tst_gui gaitsym-gui)

@@ -823,6 +823,7 @@ private slots:
 
 int runWindowTests(int argc, char **argv);  // tst_window.cpp
 int runEditingTests(int argc, char **argv); // tst_editing.cpp
+int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
 
 int main(int argc, char **argv)
 {
@@ -836,10 +837,21 @@ int main(int argc, char **argv)
     QApplication::setApplicationName("tst_gui");
     registerMetaTypes();
     installModalWatchdog();
-    TestGui test;
-    const int gui = QTest::qExec(&test, argc, argv);
-    const int editing = runEditingTests(argc, argv);
-    return runWindowTests(argc, argv) | gui | editing;
+    // GAITSYM_TEST_CLASS=TestWindow (say) runs that class alone.
+    const QString only = qEnvironmentVariable("GAITSYM_TEST_CLASS");
+    auto wanted = [&](const char *name) { return only.isEmpty() || only == name; };
+    int result = 0;
+    if (wanted("TestGui")) {
+        TestGui test;
+        result |= QTest::qExec(&test, argc, argv);
+    }
+    if (wanted("TestEditing"))
+        result |= runEditingTests(argc, argv);
+    if (wanted("TestModelBuilding"))
+        result |= runModelBuildingTests(argc, argv);
+    if (wanted("TestWindow"))
+        result |= runWindowTests(argc, argv);
+    return result;
 }
 
 #include "tst_gui.moc"

@@ -6,6 +6,8 @@
 #include <QTextCursor>
 #include <QXmlStreamReader>
 
+#include <algorithm>
+
 namespace gaitsym::gui {
 
 namespace {
@@ -54,9 +56,9 @@ std::optional<TextEdit> ignoreWarningEdit(const QString &modelText, const QStrin
         return TextEdit{root.end, 0, "\n<IOCONTROL IgnoreWarnings=\"" + name + "\"/>"};
     }
     const QString tag = modelText.mid(ioControl.begin, ioControl.end - ioControl.begin);
-    static const QRegularExpression attribute(
-        R"re(\bIgnoreWarnings\s*=\s*(["'])(.*?)\1)re",
-        QRegularExpression::CaseInsensitiveOption | QRegularExpression::DotMatchesEverythingOption);
+    static const QRegularExpression attribute(R"re(\bIgnoreWarnings\s*=\s*(["'])(.*?)\1)re",
+                                              QRegularExpression::CaseInsensitiveOption |
+                                                  QRegularExpression::DotMatchesEverythingOption);
     const auto m = attribute.match(tag);
     if (!m.hasMatch()) {
         // After the element name.
@@ -83,6 +85,71 @@ void applyTextEdit(QPlainTextEdit &editor, const TextEdit &edit)
     cursor.insertText(edit.text);
     cursor.endEditBlock();
     editor.setTextCursor(cursor);
+}
+
+namespace {
+
+// Last first, so that each edit's position still means the text before the edits.
+void sortLastFirst(QList<TextEdit> &edits)
+{
+    std::stable_sort(edits.begin(), edits.end(),
+                     [](const TextEdit &a, const TextEdit &b) { return a.position > b.position; });
+}
+
+} // namespace
+
+void applyTextEdits(QPlainTextEdit &editor, QList<TextEdit> edits)
+{
+    if (edits.isEmpty())
+        return;
+    sortLastFirst(edits);
+    QTextCursor cursor(editor.document());
+    cursor.beginEditBlock();
+    for (const TextEdit &edit : edits) {
+        cursor.setPosition(edit.position);
+        cursor.setPosition(edit.position + edit.length, QTextCursor::KeepAnchor);
+        cursor.insertText(edit.text);
+    }
+    cursor.endEditBlock();
+    // The cursor ends after the first edit in the text.
+    const TextEdit &first = edits.back();
+    cursor.setPosition(first.position + int(first.text.size()));
+    editor.setTextCursor(cursor);
+}
+
+QString editedText(QString text, QList<TextEdit> edits)
+{
+    sortLastFirst(edits);
+    for (const TextEdit &edit : edits)
+        text.replace(edit.position, edit.length, edit.text);
+    return text;
+}
+
+QString xmlAttributeValue(const QString &value)
+{
+    QString out;
+    out.reserve(value.size());
+    for (const QChar c : value) {
+        if (c == '&')
+            out += "&amp;";
+        else if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
+    }
+    return out;
+}
+
+QString elementText(const QString &name, const AttributeList &attributes)
+{
+    QString text = "<" + name;
+    for (const auto &[attribute, value] : attributes)
+        text += " " + attribute + "=\"" + xmlAttributeValue(value) + "\"";
+    return text + "/>";
 }
 
 } // namespace gaitsym::gui

@@ -4,6 +4,8 @@
 // stays as it was, byte for byte.
 #pragma once
 
+#include <QList>
+#include <QPair>
 #include <QString>
 
 #include <optional>
@@ -28,5 +30,18 @@ std::optional<TextEdit> ignoreWarningEdit(const QString &modelText, const QStrin
 
 // Makes the edit in the editor as one undoable step.
 void applyTextEdit(QPlainTextEdit &editor, const TextEdit &edit);
+// Makes the edits (positions in the text before any of them, not overlapping) as one undoable
+// step.
+void applyTextEdits(QPlainTextEdit &editor, QList<TextEdit> edits);
+// The text with the edits made (as applyTextEdits does to the editor).
+QString editedText(QString text, QList<TextEdit> edits);
+
+// An attribute value as written between double quotes: &, <, > and " escaped.
+QString xmlAttributeValue(const QString &value);
+
+using AttributeList = QList<QPair<QString, QString>>; // name, value (unescaped), in order
+
+// `<NAME A="1" B="2"/>`, on one line.
+QString elementText(const QString &name, const AttributeList &attributes);
 
 } // namespace gaitsym::gui

@@ -1,0 +1,872 @@
+// ElementDialog: one form row per described attribute of the element's Type and Strap, the
+// parser's word on the text OK would make, and the small plot of a driver's value.
+#include "ElementDialog.h"
+
+#include "ElementPlacement.h"
+#include "config/AttributeSchema.h"
+#include "config/ModelDescription.h"
+#include "config/StringGrammar.h"
+#include "config/XmlReader.h"
+#include "model/drivers/Driver.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QMenu>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace gaitsym::gui {
+
+namespace {
+
+QString q(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+std::string s(const QString &text)
+{
+    return text.toStdString();
+}
+
+bool startsWithLetter(const std::string &token)
+{
+    return !token.empty() && std::isalpha(static_cast<unsigned char>(token[0]));
+}
+
+// Whether `text` is a value of the kind as it stands (for prefilling a default).
+bool isPlainValue(const AttributeDescription &a, const std::string &text)
+{
+    const auto tokens = tokenize(text);
+    auto allNumbers = [&] {
+        for (const auto &t : tokens)
+            if (!parseNumber(t))
+                return false;
+        return !tokens.empty();
+    };
+    switch (a.kind) {
+    case ValueKind::Number:
+    case ValueKind::PositiveNumber:
+    case ValueKind::Integer:
+        return tokens.size() == 1 && parseNumber(tokens[0]);
+    case ValueKind::NumberOrInfinity:
+        return tokens.size() == 1 && parseNumber(tokens[0], true);
+    case ValueKind::Angle:
+        return tokens.size() == 1 && parseAngleToken(tokens[0]);
+    case ValueKind::Boolean:
+        return parseBoolean(text).has_value();
+    case ValueKind::Choice:
+        return std::find(a.words.begin(), a.words.end(), text) != a.words.end();
+    case ValueKind::Vector3:
+        return tokens.size() == 3 && allNumbers();
+    case ValueKind::NumberList:
+        return allNumbers() && (a.count == 0 || int(tokens.size()) == a.count);
+    default:
+        return false;
+    }
+}
+
+// The attribute naming the body whose frame a point of this element is in, when the value is
+// given without a body: JOINT anchors are on Body1, a muscle's points on their own bodies.
+QString frameBodyAttribute(const QString &element, const QString &attribute)
+{
+    if (element == "JOINT")
+        return "Body1ID";
+    if (element == "GEOM" || element == "MARKER" || element == "REPORTER")
+        return "BodyID";
+    if (element != "MUSCLE")
+        return {};
+    if (attribute == "Origin" || attribute == "Insertion" || attribute == "MidPoint")
+        return attribute + "BodyID";
+    if (attribute.startsWith("Cylinder"))
+        return "CylinderBodyID";
+    if (attribute.startsWith("ViaPoint"))
+        return "ViaPointBody" + attribute.mid(8);
+    return {};
+}
+
+// Whether GaitSym 2014 reads this attribute as plain numbers in OldStyleInputs mode
+// (behaviour notes 2.2): joint anchors and axes (not AMotor's Axis), geom and muscle points.
+bool plainNumbersInOldStyle(const QString &element, const QString &attribute)
+{
+    if (element == "JOINT")
+        return attribute != "Axis";
+    return element == "GEOM" || element == "MUSCLE";
+}
+
+struct Field {
+    QString name; // the attribute, with '#' replaced by its index
+    const AttributeDescription *description = nullptr;
+    QWidget *widget = nullptr;
+    QLabel *message = nullptr;
+    std::function<QString()> value; // as written; empty: not written
+};
+
+} // namespace
+
+struct ElementDialog::Private {
+    ElementDialogSetup setup;
+    const ElementDescription *description = nullptr;
+    XmlDocument document;
+    const XmlElement *element = nullptr; // the element edited, or null for a new one
+    QString name;                        // the element's kind
+    QString type, strap;
+    bool oldStyle = true;
+
+    QComboBox *typeBox = nullptr, *strapBox = nullptr;
+    QSpinBox *viaCount = nullptr;
+    QWidget *formHost = nullptr;
+    QFormLayout *form = nullptr;
+    QLabel *groupNotes = nullptr;
+    QListWidget *problemList = nullptr;
+    QChart *plot = nullptr;
+    QLineSeries *plotSeries = nullptr;
+    QTimer checkTimer;
+    std::vector<Field> fields;
+    // Values typed so far by attribute name, kept when the Type changes.
+    std::map<QString, QString> typed;
+    std::vector<Diagnostic> problems;
+    std::vector<QString> ownProblems;              // forms GaitSym 2014 would read differently
+    std::map<std::string, scene::Pose> startPoses; // bodies at the model's start, by ID
+
+    QString original(const QString &attribute) const
+    {
+        if (!element)
+            return {};
+        for (const auto &a : element->attributes)
+            if (q(a.name) == attribute)
+                return q(a.value);
+        return {};
+    }
+    bool hasOriginal(const QString &attribute) const
+    {
+        if (!element)
+            return false;
+        for (const auto &a : element->attributes)
+            if (q(a.name) == attribute)
+                return true;
+        return false;
+    }
+    QString fieldValue(const QString &attribute) const
+    {
+        for (const Field &f : fields)
+            if (f.name == attribute)
+                return f.value();
+        return {};
+    }
+    // The position in the text before which an element may be referred to.
+    std::int64_t referenceLimit() const
+    {
+        return element ? element->range.begin : std::numeric_limits<std::int64_t>::max();
+    }
+};
+
+ElementDialog::ElementDialog(ElementDialogSetup setup, QWidget *parent)
+    : QDialog(parent), d(std::make_unique<Private>())
+{
+    d->setup = std::move(setup);
+    DiagnosticList ignored;
+    d->document = readXmlText(s(d->setup.modelText), s(d->setup.fileName), ParseLimits(), ignored);
+    if (d->setup.elementIndex >= 0 && size_t(d->setup.elementIndex) < d->document.elements.size())
+        d->element = &d->document.elements[size_t(d->setup.elementIndex)];
+    d->name = d->element ? q(d->element->name) : d->setup.elementName;
+    d->description = findElementDescription(s(d->name));
+    setObjectName("ElementDialog");
+    setWindowTitle(d->element ? ("Edit " + d->name + " " + q(elementIdOf(*d->element))).trimmed()
+                              : "New " + d->name);
+
+    auto *layout = new QVBoxLayout(this);
+    if (!d->description) {
+        layout->addWidget(new QLabel(d->name + " is not an element this version describes"));
+        auto *box = new QDialogButtonBox(QDialogButtonBox::Cancel, this);
+        connect(box, &QDialogButtonBox::rejected, this, &QDialog::reject);
+        layout->addWidget(box);
+        return;
+    }
+    auto *help = new QLabel(q(d->description->help), this);
+    help->setWordWrap(true);
+    layout->addWidget(help);
+
+    // Type and Strap choose the rows.
+    auto *kinds = new QFormLayout();
+    d->type = d->element ? d->original("Type") : d->setup.type;
+    if (d->type.isEmpty())
+        d->type = q(d->description->defaultType.empty() && !d->description->types.empty()
+                        ? d->description->types.front()
+                        : d->description->defaultType);
+    if (!d->description->types.empty()) {
+        d->typeBox = new QComboBox(this);
+        d->typeBox->setObjectName("Type");
+        for (const auto &t : d->description->types)
+            d->typeBox->addItem(q(t));
+        if (d->typeBox->findText(d->type) < 0)
+            d->typeBox->addItem(d->type);
+        d->typeBox->setCurrentText(d->type);
+        kinds->addRow("Type", d->typeBox);
+    }
+    if (!d->description->straps.empty()) {
+        d->strap = d->element ? d->original("Strap") : d->setup.strap;
+        if (d->strap.isEmpty())
+            d->strap = q(d->description->straps.front());
+        d->strapBox = new QComboBox(this);
+        d->strapBox->setObjectName("Strap");
+        for (const auto &t : d->description->straps)
+            d->strapBox->addItem(q(t));
+        if (d->strapBox->findText(d->strap) < 0)
+            d->strapBox->addItem(d->strap);
+        d->strapBox->setCurrentText(d->strap);
+        kinds->addRow("Strap", d->strapBox);
+    }
+    // How many via points an NPoint strap has.
+    d->viaCount = new QSpinBox(this);
+    d->viaCount->setObjectName("ViaPointCount");
+    d->viaCount->setRange(1, 99);
+    int vias = 0;
+    if (d->element)
+        while (d->hasOriginal("ViaPoint" + QString::number(vias)))
+            ++vias;
+    d->viaCount->setValue(std::max(vias, 1));
+    d->viaCount->setToolTip("The number of via points of an NPoint strap");
+    kinds->addRow("Via points", d->viaCount);
+    layout->addLayout(kinds);
+
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    d->formHost = new QWidget(scroll);
+    d->form = new QFormLayout(d->formHost);
+    scroll->setWidget(d->formHost);
+    layout->addWidget(scroll, 1);
+    d->groupNotes = new QLabel(this);
+    d->groupNotes->setWordWrap(true);
+    layout->addWidget(d->groupNotes);
+
+    if (d->name == "DRIVER") {
+        d->plot = new QChart();
+        d->plotSeries = new QLineSeries();
+        d->plot->addSeries(d->plotSeries);
+        d->plot->legend()->hide();
+        auto *x = new QValueAxis(), *y = new QValueAxis();
+        x->setTitleText("time (s)");
+        d->plot->addAxis(x, Qt::AlignBottom);
+        d->plot->addAxis(y, Qt::AlignLeft);
+        d->plotSeries->attachAxis(x);
+        d->plotSeries->attachAxis(y);
+        auto *view = new QChartView(d->plot, this);
+        view->setObjectName("DriverPlot");
+        view->setMinimumHeight(140);
+        view->setRenderHint(QPainter::Antialiasing);
+        layout->addWidget(view);
+    }
+
+    layout->addWidget(new QLabel("What the parser says of this element:", this));
+    d->problemList = new QListWidget(this);
+    d->problemList->setObjectName("ElementProblems");
+    d->problemList->setMaximumHeight(110);
+    layout->addWidget(d->problemList);
+    auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(box, &QDialogButtonBox::accepted, this, &ElementDialog::accept);
+    connect(box, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    layout->addWidget(box);
+
+    d->checkTimer.setSingleShot(true);
+    d->checkTimer.setInterval(200);
+    connect(&d->checkTimer, &QTimer::timeout, this, [this] { check(); });
+    auto rebuild = [this] {
+        for (const Field &f : d->fields)
+            d->typed[f.name] = f.value();
+        if (d->typeBox)
+            d->type = d->typeBox->currentText();
+        if (d->strapBox)
+            d->strap = d->strapBox->currentText();
+        buildForm();
+        check();
+    };
+    if (d->typeBox)
+        connect(d->typeBox, &QComboBox::currentTextChanged, this, rebuild);
+    if (d->strapBox)
+        connect(d->strapBox, &QComboBox::currentTextChanged, this, rebuild);
+    connect(d->viaCount, &QSpinBox::valueChanged, this, rebuild);
+    buildForm();
+    check();
+    resize(620, 680);
+}
+
+ElementDialog::~ElementDialog() = default;
+
+QString ElementDialog::elementName() const
+{
+    return d->name;
+}
+
+QString ElementDialog::elementId() const
+{
+    const QString id = d->fieldValue("ID");
+    return id.isEmpty() && d->element ? d->original("ID") : id;
+}
+
+QString ElementDialog::actionName() const
+{
+    const QString id = elementId();
+    return (d->element ? "Edit " : "Create ") + d->name + (id.isEmpty() ? "" : " " + id);
+}
+
+QStringList ElementDialog::problems() const
+{
+    QStringList list;
+    for (int i = 0; i < d->problemList->count(); ++i)
+        list << d->problemList->item(i)->text();
+    return list;
+}
+
+bool ElementDialog::hasErrors() const
+{
+    if (!d->ownProblems.empty())
+        return true;
+    return std::any_of(d->problems.begin(), d->problems.end(),
+                       [](const Diagnostic &p) { return p.severity == Severity::Error; });
+}
+
+QWidget *ElementDialog::field(const QString &attribute) const
+{
+    for (const Field &f : d->fields)
+        if (f.name == attribute)
+            return f.widget;
+    if (attribute == "Type")
+        return d->typeBox;
+    if (attribute == "Strap")
+        return d->strapBox;
+    return nullptr;
+}
+
+void ElementDialog::accept()
+{
+    d->checkTimer.stop();
+    check();
+    if (hasErrors()) {
+        d->problemList->setFocus();
+        for (const Field &f : d->fields)
+            if (!f.message->isHidden()) {
+                f.widget->setFocus();
+                break;
+            }
+        return;
+    }
+    QDialog::accept();
+}
+
+// --- the form -------------------------------------------------------------------------------
+
+// Attributes a file may spell in two ways (Target and TargetID): the dialog shows one.
+static bool isOtherSpelling(const ElementDescription &e, const std::string &type,
+                            const std::string &strap, const AttributeDescription &a,
+                            const std::function<bool(const QString &)> &present)
+{
+    for (const AttributeGroup *g : groupsFor(e, type, strap)) {
+        bool spellings = g->alternatives.size() > 1;
+        for (const auto &alternative : g->alternatives)
+            spellings = spellings && alternative.size() == 1;
+        if (!spellings)
+            continue;
+        int mine = -1;
+        for (size_t i = 0; i < g->alternatives.size(); ++i)
+            if (g->alternatives[i][0] == a.name)
+                mine = int(i);
+        if (mine < 0)
+            continue;
+        // The one the element uses; else GaitSym 2014's name; else the first.
+        int chosen = -1;
+        for (size_t i = 0; i < g->alternatives.size() && chosen < 0; ++i)
+            if (present(q(g->alternatives[i][0])))
+                chosen = int(i);
+        for (size_t i = 0; i < g->alternatives.size() && chosen < 0; ++i)
+            if (const AttributeDescription *other =
+                    findAttribute(e, type, strap, attributeName(g->alternatives[i][0])))
+                if (other->help.find("GaitSym 2014's name") != std::string::npos)
+                    chosen = int(i);
+        if (chosen < 0)
+            chosen = 0;
+        return mine != chosen;
+    }
+    return false;
+}
+
+void ElementDialog::buildForm()
+{
+    while (d->form->rowCount() > 0)
+        d->form->removeRow(0);
+    d->fields.clear();
+    const std::string type = s(d->type), strap = s(d->strap);
+    const bool nPoint = d->strap == "NPoint";
+    d->viaCount->setEnabled(nPoint);
+    d->viaCount->setVisible(nPoint);
+    if (auto *label = qobject_cast<QFormLayout *>(d->viaCount->parentWidget()->layout()))
+        (void)label;
+    const int vias = d->viaCount->value();
+
+    QStringList notes;
+    for (const AttributeGroup *g : groupsFor(*d->description, type, strap))
+        notes << q(g->help) + (g->presence == Presence::Required ? " (one is needed)" : "");
+    d->groupNotes->setText(notes.join("\n"));
+    d->groupNotes->setVisible(!notes.isEmpty());
+
+    for (const AttributeDescription *a : attributesFor(*d->description, type, strap)) {
+        if (a->name == "Type" || a->name == "Strap" || a->use != Use::Model)
+            continue;
+        const bool indexed = a->name.find('#') != std::string::npos;
+        for (int index = 0; index < (indexed ? vias : 1); ++index) {
+            const QString name = q(attributeName(a->name, index));
+            const std::string pattern = a->name;
+            if (isOtherSpelling(*d->description, type, strap, *a, [&](const QString &n) {
+                    // The spelling in use for this index.
+                    const QString concrete =
+                        pattern.find('#') == std::string::npos ? n : q(attributeName(s(n), index));
+                    return d->hasOriginal(concrete) || !d->typed[concrete].isEmpty();
+                }))
+                continue;
+
+            Field f;
+            f.name = name;
+            f.description = a;
+            QString initial;
+            if (d->typed.count(name))
+                initial = d->typed[name];
+            else if (d->element)
+                initial = d->original(name);
+            else if (a->kind == ValueKind::Identifier)
+                initial =
+                    q(uniqueElementId(d->document, s(d->name.left(1) + d->name.mid(1).toLower())));
+            else if (isAlwaysWritten(*a) && isPlainValue(*a, a->defaultValue))
+                initial = q(a->defaultValue);
+
+            QString tip = q(a->help);
+            if (!a->defaultValue.empty())
+                tip += "\nDefault: " + q(a->defaultValue);
+            if (a->presence == Presence::RequiredIn2014)
+                tip += "\nGaitSym 2014 requires it, so it is always written";
+            QWidget *widget = nullptr;
+            if (a->kind == ValueKind::Reference || a->kind == ValueKind::Choice ||
+                a->kind == ValueKind::Boolean) {
+                auto *box = new QComboBox(d->formHost);
+                if (!isRequired(*a))
+                    box->addItem(a->defaultValue.empty() ? QString("(none)")
+                                                         : "(default: " + q(a->defaultValue) + ")",
+                                 QString());
+                QStringList words;
+                if (a->kind == ValueKind::Boolean)
+                    words = {"true", "false"};
+                else if (a->kind == ValueKind::Choice)
+                    for (const auto &w : a->words)
+                        words << q(w);
+                else {
+                    std::vector<std::string> kinds;
+                    for (const auto &w : a->words)
+                        if (w == "World")
+                            words << "World";
+                        else
+                            kinds.push_back(w);
+                    for (const auto &id : referableIds(d->document, d->referenceLimit(), kinds))
+                        words << q(id);
+                }
+                for (const QString &w : words)
+                    box->addItem(w, w);
+                // A new element's required reference: the first element not yet chosen by the
+                // fields above (a joint's two bodies), rather than World.
+                if (initial.isEmpty() && !d->element && isRequired(*a) &&
+                    a->kind == ValueKind::Reference) {
+                    for (const QString &w : words)
+                        if (w != "World" && initial.isEmpty() &&
+                            std::none_of(d->fields.begin(), d->fields.end(),
+                                         [&](const Field &other) { return other.value() == w; }))
+                            initial = w;
+                }
+                if (!initial.isEmpty() && box->findData(initial) < 0)
+                    box->addItem(initial + " (not found)", initial);
+                box->setCurrentIndex(std::max(0, box->findData(initial)));
+                f.value = [box] { return box->currentData().toString(); };
+                connect(box, &QComboBox::currentIndexChanged, this,
+                        [this] { d->checkTimer.start(); });
+                widget = box;
+            } else {
+                auto *line = new QLineEdit(initial, d->formHost);
+                if (!a->defaultValue.empty())
+                    line->setPlaceholderText("default: " + q(a->defaultValue));
+                f.value = [line] { return line->text().trimmed(); };
+                connect(line, &QLineEdit::textEdited, this, [this] { d->checkTimer.start(); });
+                widget = line;
+            }
+            widget->setObjectName(name);
+            widget->setToolTip(tip);
+
+            // Points can be taken from the 3D cursor.
+            QWidget *fieldWidget = widget;
+            if (a->kind == ValueKind::Point) {
+                auto *row = new QWidget(d->formHost);
+                auto *h = new QHBoxLayout(row);
+                h->setContentsMargins(0, 0, 0, 0);
+                h->addWidget(widget, 1);
+                auto *use = new QToolButton(row);
+                use->setText("Use Cursor");
+                use->setObjectName(name + "UseCursor");
+                use->setPopupMode(QToolButton::InstantPopup);
+                auto *menu = new QMenu(use);
+                auto *line = static_cast<QLineEdit *>(widget);
+                menu->addAction("In World Coordinates", this,
+                                [this, line, name] { useCursor(line, name, false); });
+                menu->addAction("In Its Body's Coordinates", this,
+                                [this, line, name] { useCursor(line, name, true); });
+                use->setMenu(menu);
+                use->setEnabled(d->setup.cursor.has_value());
+                use->setToolTip(d->setup.cursor ? "Put the 3D cursor's position here"
+                                                : "Shift + click a body in the view to place "
+                                                  "the 3D cursor first");
+                h->addWidget(use);
+                fieldWidget = row;
+            }
+            auto *cell = new QWidget(d->formHost);
+            auto *v = new QVBoxLayout(cell);
+            v->setContentsMargins(0, 0, 0, 0);
+            v->setSpacing(1);
+            v->addWidget(fieldWidget);
+            f.message = new QLabel(cell);
+            f.message->setWordWrap(true);
+            f.message->setStyleSheet("color: #b00020");
+            f.message->hide();
+            v->addWidget(f.message);
+            QString labelText = name;
+            if (!a->unit.empty())
+                labelText += " (" + q(a->unit) + ")";
+            auto *label = new QLabel(labelText, d->formHost);
+            label->setToolTip(tip);
+            if (isAlwaysWritten(*a)) {
+                QFont bold = label->font();
+                bold.setBold(true);
+                label->setFont(bold);
+            }
+            label->setBuddy(widget);
+            f.widget = widget;
+            d->form->addRow(label, cell);
+            d->fields.push_back(std::move(f));
+        }
+    }
+}
+
+// --- what OK writes -------------------------------------------------------------------------
+
+AttributeList ElementDialog::attributes() const
+{
+    AttributeList list;
+    if (!d->description)
+        return list;
+    const std::string type = s(d->type), strap = s(d->strap);
+    const int vias = d->viaCount->value();
+    // Whether an attribute of the element stays when the dialog does not show it: what this
+    // version does not describe, and the model-state attributes, stay; what another Type or
+    // Strap would use, and via points past the count, go.
+    auto stays = [&](const std::string &attribute) {
+        bool described = false;
+        for (const auto &a : d->description->attributes)
+            if (attributeNameMatches(a.name, attribute))
+                described = true;
+        if (!described)
+            return true;
+        const AttributeDescription *now = findAttribute(*d->description, type, strap, attribute);
+        if (!now)
+            return false;
+        if (now->name.find('#') != std::string::npos) {
+            const auto digits = attribute.find_first_of("0123456789");
+            const int index =
+                digits == std::string::npos ? 0 : std::atoi(attribute.c_str() + digits);
+            return index < vias;
+        }
+        return now->use != Use::Model;
+    };
+    std::map<QString, QString> values;
+    for (const Field &f : d->fields)
+        values[f.name] = f.value();
+    if (d->typeBox)
+        values["Type"] = d->type;
+    if (d->strapBox)
+        values["Strap"] = d->strap;
+
+    std::set<QString> written;
+    if (d->element) {
+        // The element's own order, with each value as the dialog has it.
+        for (const auto &a : d->element->attributes) {
+            const QString name = q(a.name);
+            written.insert(name);
+            if (auto it = values.find(name); it != values.end()) {
+                if (!it->second.isEmpty())
+                    list.append({name, it->second});
+            } else if (stays(a.name)) {
+                list.append({name, q(a.value)});
+            }
+        }
+    }
+    // Then the new ones: ID, Type and Strap first, the rest in the form's order.
+    for (const QString &first : {QString("ID"), QString("Type"), QString("Strap")})
+        if (!written.count(first) && values.count(first) && !values[first].isEmpty()) {
+            list.append({first, values[first]});
+            written.insert(first);
+        }
+    for (const Field &f : d->fields)
+        if (!written.count(f.name) && !f.value().isEmpty()) {
+            list.append({f.name, f.value()});
+            written.insert(f.name);
+        }
+    return list;
+}
+
+QList<TextEdit> ElementDialog::edits() const
+{
+    const AttributeList now = attributes();
+    if (!d->element) {
+        std::vector<std::string> references;
+        for (const auto &[name, value] : now) {
+            const auto tokens = tokenize(s(value));
+            if (!tokens.empty() && startsWithLetter(tokens[0]) && name != "ID")
+                references.push_back(tokens[0]);
+        }
+        const Placement at = placementOf(d->document, d->setup.modelText, s(d->name), references);
+        return {TextEdit{int(at.position), 0, "\n" + at.indentation + elementText(d->name, now)}};
+    }
+    QList<TextEdit> edits;
+    const XmlElement &e = *d->element;
+    std::map<QString, QString> values;
+    for (const auto &[name, value] : now)
+        values[name] = value;
+    const QString &text = d->setup.modelText;
+    std::int64_t lastValueEnd = -1;
+    for (size_t i = 0; i < e.attributes.size(); ++i) {
+        const XmlAttribute &a = e.attributes[i];
+        lastValueEnd = a.valueRange.end;
+        auto it = values.find(q(a.name));
+        if (it == values.end()) {
+            // Removed: from the white space before its name to its closing quote.
+            std::int64_t begin = a.nameRange.begin;
+            while (begin > 0 && text[int(begin - 1)].isSpace())
+                --begin;
+            edits.append({int(begin), int(a.valueRange.end + 1 - begin), QString()});
+        } else if (it->second != q(a.value)) {
+            edits.append({int(a.valueRange.begin), int(a.valueRange.end - a.valueRange.begin),
+                          xmlAttributeValue(it->second)});
+        }
+    }
+    // New attributes after the last one (or the element's name).
+    QString added;
+    for (const auto &[name, value] : now) {
+        bool had = false;
+        for (const auto &a : e.attributes)
+            had = had || q(a.name) == name;
+        if (!had)
+            added += " " + name + "=\"" + xmlAttributeValue(value) + "\"";
+    }
+    if (!added.isEmpty()) {
+        const std::int64_t at = lastValueEnd >= 0
+                                    ? lastValueEnd + 1
+                                    : e.startTag.begin + 1 + std::int64_t(e.name.size());
+        edits.append({int(at), 0, added});
+    }
+    return edits;
+}
+
+// --- checking -------------------------------------------------------------------------------
+
+void ElementDialog::check()
+{
+    if (!d->description)
+        return;
+    const QList<TextEdit> changes = edits();
+    const QString candidate = editedText(d->setup.modelText, changes);
+    // Where the element stands in the candidate text.
+    std::int64_t begin = 0, end = 0;
+    if (!d->element) {
+        const TextEdit &insert = changes.front();
+        begin = insert.position + 1;
+        end = insert.position + insert.text.size();
+        while (begin < end && candidate[int(begin)].isSpace())
+            ++begin;
+    } else {
+        begin = d->element->range.begin;
+        end = d->element->range.end;
+        for (const TextEdit &e : changes)
+            end += e.text.size() - e.length;
+    }
+    const int firstLine = int(candidate.left(int(begin)).count('\n')) + 1;
+    const int lastLine = firstLine + int(candidate.mid(int(begin), int(end - begin)).count('\n'));
+
+    // OldStyleInputs at the element's place: the last IOCONTROL before it that sets it.
+    DiagnosticList ignored;
+    const XmlDocument candidateDocument =
+        readXmlText(s(candidate), s(d->setup.fileName), ParseLimits(), ignored);
+    d->oldStyle = true;
+    for (const XmlElement &e : candidateDocument.elements) {
+        if (e.range.begin >= begin)
+            break;
+        if (e.name == "IOCONTROL")
+            for (const auto &a : e.attributes)
+                if (a.name == "OldStyleInputs")
+                    if (auto b = parseBoolean(a.value))
+                        d->oldStyle = *b;
+    }
+
+    ParseOptions options;
+    options.graphicsRoot = s(d->setup.graphicsRoot);
+    const ModelDescription model = parseModelText(s(candidate), s(d->setup.fileName), options);
+    d->problems.clear();
+    for (const Diagnostic &p : model.diagnostics.items())
+        if (p.location.line >= firstLine && p.location.line <= lastLine &&
+            (p.location.file.empty() || p.location.file == s(d->setup.fileName)))
+            d->problems.push_back(p);
+    d->startPoses.clear();
+    for (const BodyDescription &b : model.bodies)
+        d->startPoses[b.id] = scene::Pose{b.position, b.orientation};
+
+    // Forms that GaitSym 2014 reads differently are not written.
+    d->ownProblems.clear();
+    std::map<QString, QString> own;
+    for (const Field &f : d->fields) {
+        const ValueKind kind = f.description->kind;
+        if (kind != ValueKind::Point && kind != ValueKind::Direction &&
+            kind != ValueKind::Orientation)
+            continue;
+        // What the user has not changed stays as the file has it.
+        if (d->element && f.value() == d->original(f.name))
+            continue;
+        const auto tokens = tokenize(s(f.value()));
+        if (tokens.empty() || !startsWithLetter(tokens[0]))
+            continue;
+        QString problem;
+        if (d->oldStyle && plainNumbersInOldStyle(d->name, f.name))
+            problem = "with OldStyleInputs (in force here: no IOCONTROL before this element sets "
+                      "OldStyleInputs=\"false\"), GaitSym 2014 reads plain numbers here, in the "
+                      "frame of " +
+                      frameBodyAttribute(d->name, f.name) + "; give x y z without a body ID";
+        else if (kind == ValueKind::Orientation && tokens.size() > 1 &&
+                 (d->name == "GEOM" || d->name == "REPORTER" || d->name == "MARKER") &&
+                 (tokens[1].back() == 'd' || tokens[1].back() == 'r'))
+            problem = "GaitSym 2014 reads no angle ending in d or r after a body ID here; give "
+                      "the quaternion as w x y z after the body ID";
+        if (!problem.isEmpty()) {
+            own[f.name] = problem;
+            d->ownProblems.push_back(f.name + ": " + problem);
+        }
+    }
+
+    // The list, and each field's own message.
+    d->problemList->clear();
+    for (const QString &p : d->ownProblems) {
+        auto *item = new QListWidgetItem("error: " + p, d->problemList);
+        item->setForeground(QColor(176, 0, 32));
+    }
+    std::map<QString, QString> byField = own;
+    for (const Diagnostic &p : d->problems) {
+        const QString severity = p.severity == Severity::Error     ? "error"
+                                 : p.severity == Severity::Warning ? "warning"
+                                                                   : "note";
+        QString text = severity + ": ";
+        if (!p.attribute.empty())
+            text += q(p.attribute) + ": ";
+        text += q(p.message);
+        auto *item = new QListWidgetItem(text, d->problemList);
+        if (p.severity == Severity::Error) {
+            item->setForeground(QColor(176, 0, 32));
+            if (!p.attribute.empty() && !byField.count(q(p.attribute)))
+                byField[q(p.attribute)] = q(p.message);
+        }
+    }
+    if (d->problemList->count() == 0)
+        new QListWidgetItem("No problems", d->problemList);
+    for (Field &f : d->fields) {
+        auto it = byField.find(f.name);
+        f.message->setVisible(it != byField.end());
+        if (it != byField.end())
+            f.message->setText(it->second);
+    }
+
+    // The driver's value over one cycle, or over the run.
+    if (d->plotSeries) {
+        QList<QPointF> points;
+        const std::string id = s(elementId());
+        for (const DriverDescription &desc : model.drivers) {
+            if (desc.id != id)
+                continue;
+            std::unique_ptr<Driver> driver = createDriver(desc, nullptr);
+            double span = driver->cycleTime() > 0 ? driver->cycleTime() : model.global.timeLimit;
+            if (!(span > 0) || !std::isfinite(span))
+                span = 1;
+            const int samples = 400;
+            for (int i = 0; i <= samples; ++i) {
+                const double t = span * i / samples;
+                points.append({t, driver->value(t)});
+            }
+        }
+        d->plotSeries->replace(points);
+        double low = 0, high = 1, last = 1;
+        for (const QPointF &p : points) {
+            low = std::min(low, p.y());
+            high = std::max(high, p.y());
+            last = p.x();
+        }
+        d->plot->axes(Qt::Horizontal).front()->setRange(0, last);
+        d->plot->axes(Qt::Vertical).front()->setRange(low, high + 0.05 * (high - low));
+    }
+}
+
+void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame)
+{
+    if (!d->setup.cursor)
+        return;
+    // The cursor's point on the body it was put on, where that body is at the model's start.
+    Eigen::Vector3d world = *d->setup.cursor;
+    if (auto start = d->startPoses.find(s(d->setup.cursorBody));
+        start != d->startPoses.end() && d->setup.cursorBodyPose) {
+        const scene::Pose &now = *d->setup.cursorBodyPose;
+        const Eigen::Vector3d local = now.orientation.conjugate() * (world - now.position);
+        world = start->second.toWorld(local);
+    }
+    const QString bodyAttribute = frameBodyAttribute(d->name, attribute);
+    QString body = bodyAttribute.isEmpty() ? QString() : d->fieldValue(bodyAttribute);
+    if (body.isEmpty())
+        body = d->setup.cursorBody;
+    const bool plain = d->oldStyle && plainNumbersInOldStyle(d->name, attribute);
+    auto local = [&](const QString &id) -> std::optional<Eigen::Vector3d> {
+        auto it = d->startPoses.find(s(id));
+        if (it == d->startPoses.end())
+            return std::nullopt;
+        return Eigen::Vector3d(it->second.orientation.conjugate() * (world - it->second.position));
+    };
+    QString text;
+    if (plain) {
+        // Old style: plain numbers in the frame of the element's body.
+        if (auto p = local(body))
+            text = q(formatVector(*p));
+        else if (body == "World" || body.isEmpty())
+            text = q(formatVector(world));
+    } else if (bodyFrame && body != "World" && !body.isEmpty()) {
+        if (auto p = local(body))
+            text = body + " " + q(formatVector(*p));
+    } else {
+        text = q(formatVector(world));
+    }
+    if (text.isEmpty())
+        return;
+    line->setText(text);
+    d->checkTimer.start();
+}
+
+} // namespace gaitsym::gui

@@ -1,0 +1,316 @@
+// ModelEditing: each command works out its edits on a fresh parse of the editor's text, makes
+// them as one edit block and applies the model.
+#include "ModelEditing.h"
+
+#include "ElementPlacement.h"
+#include "config/AttributeSchema.h"
+#include "config/XmlReader.h"
+
+#include <QAction>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QTextDocument>
+
+namespace gaitsym::gui {
+
+namespace {
+
+QString q(const std::string &s)
+{
+    return QString::fromStdString(s);
+}
+std::string s(const QString &text)
+{
+    return text.toStdString();
+}
+
+size_t textHash(const QString &text)
+{
+    return size_t(qHash(text));
+}
+
+// The index of the element of this kind and ID (the first), or -1.
+int findElement(const XmlDocument &document, const SelectedElement &element)
+{
+    for (size_t i = 0; i < document.elements.size(); ++i) {
+        const XmlElement &e = document.elements[i];
+        if (q(e.name) == element.kind && q(elementIdOf(e)) == element.id)
+            return int(i);
+    }
+    return -1;
+}
+
+// The edit that gives an attribute of an element this value: its value replaced, or the
+// attribute added after the last one.
+TextEdit attributeEdit(const XmlElement &element, const QString &name, const QString &value)
+{
+    for (const XmlAttribute &a : element.attributes)
+        if (q(a.name) == name)
+            return {int(a.valueRange.begin), int(a.valueRange.end - a.valueRange.begin),
+                    xmlAttributeValue(value)};
+    const std::int64_t at = element.attributes.empty()
+                                ? element.startTag.begin + 1 + std::int64_t(element.name.size())
+                                : element.attributes.back().valueRange.end + 1;
+    return {int(at), 0, " " + name + "=\"" + xmlAttributeValue(value) + "\""};
+}
+
+QString attributeValue(const XmlElement &element, const QString &name)
+{
+    for (const XmlAttribute &a : element.attributes)
+        if (q(a.name) == name)
+            return q(a.value);
+    return {};
+}
+
+} // namespace
+
+std::optional<SelectedElement> elementAt(const QString &text, int position)
+{
+    DiagnosticList problems;
+    const XmlDocument document = readXmlText(s(text), "", ParseLimits(), problems);
+    const qsizetype lineStart = text.lastIndexOf('\n', std::max(position - 1, 0)) + 1;
+    qsizetype lineEnd = text.indexOf('\n', position);
+    if (lineEnd < 0)
+        lineEnd = text.size();
+    for (const XmlElement &e : document.elements)
+        if ((e.range.begin <= position && position <= e.range.end) ||
+            (e.range.begin >= lineStart && e.range.begin < lineEnd))
+            return SelectedElement{q(e.name), q(elementIdOf(e))};
+    return std::nullopt;
+}
+
+struct ModelEditing::Parsed {
+    QString text;
+    XmlDocument document;
+};
+
+ModelEditing::ModelEditing(QPlainTextEdit *editor, QWidget *dialogParent, Hooks hooks)
+    : QObject(dialogParent), m_editor(editor), m_parent(dialogParent), m_hooks(std::move(hooks))
+{
+    connect(m_editor->document(), &QTextDocument::contentsChanged, this,
+            &ModelEditing::updateUndoNames);
+    connect(m_editor, &QPlainTextEdit::undoAvailable, this, &ModelEditing::updateUndoNames);
+    connect(m_editor, &QPlainTextEdit::redoAvailable, this, &ModelEditing::updateUndoNames);
+}
+
+void ModelEditing::addActions(QMenu *menu)
+{
+    QMenu *create = menu->addMenu("&New Element");
+    for (const ElementDescription &e : elementDescriptions()) {
+        // STATE is written by model-state files, not made by hand.
+        if (std::none_of(e.attributes.begin(), e.attributes.end(),
+                         [](const AttributeDescription &a) { return a.use == Use::Model; }))
+            continue;
+        const QString kind = q(e.name);
+        QAction *a =
+            create->addAction("New " + kind + "…", this, [this, kind] { newElement(kind); });
+        a->setToolTip(q(e.help));
+    }
+    auto onSelected = [this](auto command) {
+        return [this, command] {
+            const auto element = m_hooks.selected ? m_hooks.selected() : std::nullopt;
+            if (!element) {
+                emit message("Select an element in the Elements tree first");
+                return;
+            }
+            (this->*command)(*element);
+        };
+    };
+    QAction *edit = menu->addAction("&Edit Element…", QKeySequence("Ctrl+E"), this,
+                                    onSelected(&ModelEditing::editElement));
+    QAction *rename = menu->addAction("&Rename Element…", QKeySequence("F2"), this,
+                                      onSelected(&ModelEditing::renameElement));
+    QAction *duplicate = menu->addAction("D&uplicate Element", QKeySequence("Ctrl+D"), this,
+                                         onSelected(&ModelEditing::duplicateElement));
+    QAction *remove =
+        menu->addAction("&Delete Element…", this, onSelected(&ModelEditing::deleteElement));
+    m_elementActions = {edit, rename, duplicate, remove};
+}
+
+void ModelEditing::setUndoActions(QAction *undo, QAction *redo)
+{
+    m_undo = undo;
+    m_redo = redo;
+    updateUndoNames();
+}
+
+std::optional<ModelEditing::Parsed> ModelEditing::parse(const QString &action)
+{
+    Parsed parsed;
+    parsed.text = m_editor->toPlainText();
+    DiagnosticList problems;
+    parsed.document = readXmlText(s(parsed.text), "", ParseLimits(), problems);
+    for (const Diagnostic &d : problems.items())
+        if (d.severity == Severity::Error &&
+            d.message.find("not well formed") != std::string::npos) {
+            QMessageBox::warning(m_parent, action,
+                                 QString("The model text is not well-formed XML (line %1: %2); "
+                                         "correct it in the editor first.")
+                                     .arg(d.location.line)
+                                     .arg(q(d.message)));
+            return std::nullopt;
+        }
+    return parsed;
+}
+
+bool ModelEditing::newElement(const QString &kind)
+{
+    auto parsed = parse("New " + kind);
+    if (!parsed)
+        return false;
+    // A model has one GLOBAL: New GLOBAL edits the one there is.
+    if (kind == "GLOBAL")
+        for (const XmlElement &e : parsed->document.elements)
+            if (e.name == "GLOBAL")
+                return editElement({kind, q(elementIdOf(e))});
+    ElementDialogSetup setup = m_hooks.dialogSetup ? m_hooks.dialogSetup() : ElementDialogSetup();
+    setup.modelText = parsed->text;
+    setup.elementName = kind;
+    setup.elementIndex = -1;
+    ElementDialog dialog(setup, m_parent);
+    if (dialog.exec() != QDialog::Accepted)
+        return false;
+    QList<TextEdit> edits = dialog.edits();
+    // The first body is the one whose distance is the score and that the camera follows.
+    if (kind == "BODY") {
+        bool firstBody = true;
+        for (const XmlElement &e : parsed->document.elements)
+            firstBody = firstBody && e.name != "BODY";
+        if (firstBody) {
+            const QString id = dialog.elementId();
+            bool interface = false;
+            for (const XmlElement &e : parsed->document.elements) {
+                if (e.name == "GLOBAL" && attributeValue(e, "DistanceTravelledBodyID").isEmpty())
+                    edits.append(attributeEdit(e, "DistanceTravelledBodyID", id));
+                if (e.name == "INTERFACE") {
+                    interface = true;
+                    if (attributeValue(e, "TrackBodyID").isEmpty())
+                        edits.append(attributeEdit(e, "TrackBodyID", id));
+                }
+            }
+            if (!interface) {
+                const Placement at = placementOf(parsed->document, parsed->text, "INTERFACE", {});
+                edits.append(
+                    {int(at.position), 0,
+                     "\n" + at.indentation + elementText("INTERFACE", {{"TrackBodyID", id}})});
+            }
+        }
+    }
+    makeEdits(edits, dialog.actionName());
+    if (m_hooks.select)
+        m_hooks.select({kind, dialog.elementId()});
+    return true;
+}
+
+bool ModelEditing::editElement(const SelectedElement &element)
+{
+    auto parsed = parse("Edit " + element.kind);
+    if (!parsed)
+        return false;
+    const int index = findElement(parsed->document, element);
+    if (index < 0) {
+        emit message("There is no " + element.kind + " " + element.id + " in the model text");
+        return false;
+    }
+    ElementDialogSetup setup = m_hooks.dialogSetup ? m_hooks.dialogSetup() : ElementDialogSetup();
+    setup.modelText = parsed->text;
+    setup.elementIndex = index;
+    ElementDialog dialog(setup, m_parent);
+    if (dialog.exec() != QDialog::Accepted)
+        return false;
+    const QList<TextEdit> edits = dialog.edits();
+    if (edits.isEmpty()) {
+        emit message("Nothing changed in " + element.kind + " " + element.id);
+        return false;
+    }
+    makeEdits(edits, dialog.actionName());
+    return true;
+}
+
+bool ModelEditing::renameElement(const SelectedElement &element)
+{
+    (void)element;
+    return false;
+}
+
+bool ModelEditing::duplicateElement(const SelectedElement &element)
+{
+    auto parsed = parse("Duplicate " + element.kind);
+    if (!parsed)
+        return false;
+    const int index = findElement(parsed->document, element);
+    if (index < 0)
+        return false;
+    const XmlElement &e = parsed->document.elements[size_t(index)];
+    const QString id = q(uniqueElementId(parsed->document, s(element.id) + "_"));
+    // The element's own text, with its ID replaced.
+    QString copy = parsed->text.mid(int(e.range.begin), int(e.range.end - e.range.begin));
+    for (const XmlAttribute &a : e.attributes)
+        if (a.name == "ID")
+            copy.replace(int(a.valueRange.begin - e.range.begin),
+                         int(a.valueRange.end - a.valueRange.begin), xmlAttributeValue(id));
+    QString indentation;
+    for (qsizetype p = qsizetype(e.range.begin) - 1;
+         p >= 0 && (parsed->text[p] == ' ' || parsed->text[p] == '\t'); --p)
+        indentation.prepend(parsed->text[p]);
+    makeEdits({{int(e.range.end), 0, "\n" + indentation + copy}},
+              "Duplicate " + element.kind + " " + element.id);
+    if (m_hooks.select)
+        m_hooks.select({element.kind, id});
+    return true;
+}
+
+bool ModelEditing::deleteElement(const SelectedElement &element)
+{
+    (void)element;
+    return false;
+}
+
+void ModelEditing::makeEdits(const QList<TextEdit> &edits, const QString &name)
+{
+    const size_t before = textHash(m_editor->toPlainText());
+    applyTextEdits(*m_editor, edits);
+    m_steps.push_back({name, before, textHash(m_editor->toPlainText())});
+    updateUndoNames();
+    emit message(name);
+    if (m_hooks.apply)
+        m_hooks.apply();
+}
+
+QString ModelEditing::undoName() const
+{
+    if (!m_editor->document()->isUndoAvailable())
+        return {};
+    const size_t now = textHash(m_editor->toPlainText());
+    for (auto it = m_steps.rbegin(); it != m_steps.rend(); ++it)
+        if (it->after == now)
+            return it->name;
+    return {};
+}
+
+QString ModelEditing::redoName() const
+{
+    if (!m_editor->document()->isRedoAvailable())
+        return {};
+    const size_t now = textHash(m_editor->toPlainText());
+    for (auto it = m_steps.rbegin(); it != m_steps.rend(); ++it)
+        if (it->before == now)
+            return it->name;
+    return {};
+}
+
+void ModelEditing::updateUndoNames()
+{
+    if (m_undo) {
+        const QString name = undoName();
+        m_undo->setText(name.isEmpty() ? "&Undo" : "&Undo " + name);
+    }
+    if (m_redo) {
+        const QString name = redoName();
+        m_redo->setText(name.isEmpty() ? "&Redo" : "&Redo " + name);
+    }
+}
+
+} // namespace gaitsym::gui

@@ -1,0 +1,90 @@
+// ModelEditing: the window's commands that build and change a model through its elements (New
+// Element, Edit, Rename, Duplicate, Delete), each made as one named step of the editor's undo
+// history and then applied to the running model, and the Undo and Redo actions' names.
+#pragma once
+
+#include "ElementDialog.h"
+
+#include <QObject>
+#include <QString>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+class QAction;
+class QMenu;
+class QPlainTextEdit;
+class QWidget;
+
+namespace gaitsym::gui {
+
+struct SelectedElement {
+    QString kind; // "JOINT"
+    QString id;
+};
+
+// The element whose text holds this position (or starts on its line), if any.
+std::optional<SelectedElement> elementAt(const QString &text, int position);
+
+class ModelEditing : public QObject {
+    Q_OBJECT
+public:
+    struct Hooks {
+        // Re-reads the editor's text into the simulation (Apply).
+        std::function<void()> apply;
+        // What every dialog is given: the file, the graphics folder, the 3D cursor.
+        std::function<ElementDialogSetup()> dialogSetup;
+        // The element the commands act on (the tree's selection).
+        std::function<std::optional<SelectedElement>()> selected;
+        // After an edit made or renamed an element: select it.
+        std::function<void(const SelectedElement &)> select;
+    };
+    ModelEditing(QPlainTextEdit *editor, QWidget *dialogParent, Hooks hooks);
+
+    // Adds "New Element ▸ New BODY…" and the rest, and Edit, Rename, Duplicate and Delete.
+    void addActions(QMenu *menu);
+    // The commands on the selected element, for the tree's context menu.
+    QList<QAction *> elementActions() const { return m_elementActions; }
+    // The window's Undo and Redo: named after the step they undo or redo.
+    void setUndoActions(QAction *undo, QAction *redo);
+
+    // The commands. False when nothing was changed (cancelled or refused, with the reason
+    // shown).
+    bool newElement(const QString &kind);
+    bool editElement(const SelectedElement &element);
+    bool renameElement(const SelectedElement &element);
+    bool duplicateElement(const SelectedElement &element);
+    bool deleteElement(const SelectedElement &element);
+
+    // Makes the edits as one undo step called `name` ("Delete JOINT Knee") and applies them.
+    void makeEdits(const QList<TextEdit> &edits, const QString &name);
+    // The names the Undo and Redo actions have now (empty when there is nothing to do).
+    QString undoName() const;
+    QString redoName() const;
+
+signals:
+    void message(const QString &text);
+
+private:
+    struct Parsed;
+    // A parse of the editor's text, or nothing (and the reason shown) when it is not
+    // well-formed.
+    std::optional<Parsed> parse(const QString &action);
+    void updateUndoNames();
+
+    QPlainTextEdit *m_editor;
+    QWidget *m_parent;
+    Hooks m_hooks;
+    QList<QAction *> m_elementActions;
+    QAction *m_undo = nullptr, *m_redo = nullptr;
+    // Each named step: the text's hash before and after it, so that the Undo and Redo actions
+    // can tell which step the editor's next undo or redo is.
+    struct Step {
+        QString name;
+        size_t before = 0, after = 0;
+    };
+    std::vector<Step> m_steps;
+};
+
+} // namespace gaitsym::gui

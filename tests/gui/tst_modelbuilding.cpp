@@ -1,0 +1,473 @@
+// Building and changing a model through the window's element commands and dialogs, driven as a
+// user drives them: the menus by their visible text, the dialogs' fields by keys and clicks.
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "editing/ElementDialog.h"
+#include "editing/ModelEditing.h"
+
+#include "config/AttributeSchema.h"
+#include "config/ModelDescription.h"
+#include "config/Plausibility.h"
+#include "config/XmlReader.h"
+#include "sim/Simulation.h"
+
+#include <QAbstractItemView>
+#include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <set>
+
+using namespace gaitsym;
+using namespace gaitsym::gui;
+using namespace gaitsym::gui::test;
+
+namespace {
+
+const QString kHandWritten = GAITSYM_TESTS_DIR "/gui/data/two-body-hinge.xml";
+const QString kChimpanzee = GAITSYM_SHARED_DIR "/models/chimpanzee";
+
+using Values = QList<QPair<QString, QString>>;
+
+// Sets a dialog field as a user does: a text field's text is selected and typed over; a list's
+// item is picked by typing its start. Returns what went wrong, or nothing.
+QString setField(QWidget *dialog, const QString &attribute, const QString &value)
+{
+    auto *widget = dialog->findChild<QWidget *>(attribute);
+    if (!widget)
+        return "no field " + attribute;
+    if (auto *line = qobject_cast<QLineEdit *>(widget)) {
+        QTest::mouseClick(line, Qt::LeftButton);
+        QTest::keyClick(line, Qt::Key_A, Qt::ControlModifier);
+        if (value.isEmpty())
+            QTest::keyClick(line, Qt::Key_Delete);
+        else
+            QTest::keyClicks(line, value);
+        return line->text() == value ? QString() : attribute + " reads " + line->text();
+    }
+    if (auto *box = qobject_cast<QComboBox *>(widget)) {
+        // A click opens the list, a click on the item picks it.
+        auto now = [box] {
+            return box->currentData().isValid() ? box->currentData().toString()
+                                                : box->currentText();
+        };
+        if (now() == value)
+            return {};
+        int index = box->findData(value);
+        if (index < 0)
+            index = box->findText(value);
+        if (index < 0)
+            return attribute + " has no item " + value;
+        QTest::mouseClick(box, Qt::LeftButton);
+        QAbstractItemView *view = box->view();
+        if (!QTest::qWaitFor([view] { return view->isVisible(); }, 5000))
+            return attribute + "'s list did not open";
+        // In the open list: to the top, down to the item, Return.
+        QTest::keyClick(view, Qt::Key_Home);
+        for (int i = 0; i < index; ++i)
+            QTest::keyClick(view, Qt::Key_Down);
+        QTest::keyClick(view, Qt::Key_Return);
+        if (!QTest::qWaitFor([view] { return !view->isVisible(); }, 5000))
+            return attribute + "'s list did not close";
+        return now() == value ? QString() : attribute + " shows " + box->currentText();
+    }
+    if (auto *spin = qobject_cast<QSpinBox *>(widget)) {
+        spin->setFocus();
+        QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClicks(spin, value);
+        QTest::keyClick(spin, Qt::Key_Tab);
+        return QString::number(spin->value()) == value ? QString() : attribute + " is not " + value;
+    }
+    return attribute + " is not a field a test can type into";
+}
+
+QPushButton *okButton(QWidget *dialog)
+{
+    auto *box = dialog->findChild<QDialogButtonBox *>();
+    return box ? box->button(QDialogButtonBox::Ok) : nullptr;
+}
+
+// Answers the next element dialog: the fields set in order, then OK. Problems go to `errors`.
+std::shared_ptr<bool> fillAndAccept(const Values &values, QStringList *errors)
+{
+    return whenModal([values, errors](QWidget *modal) {
+        for (const auto &[attribute, value] : values) {
+            const QString problem = setField(modal, attribute, value);
+            if (!problem.isEmpty())
+                *errors << problem;
+        }
+        if (QPushButton *ok = okButton(modal))
+            QTest::mouseClick(ok, Qt::LeftButton);
+        if (modal->isVisible()) {
+            if (auto *dialog = qobject_cast<ElementDialog *>(modal))
+                *errors << "refused: " + dialog->problems().join("; ");
+            static_cast<QDialog *>(modal)->reject();
+        }
+    });
+}
+
+// A Model menu command on a new element, answered with these values; waits for the Apply.
+// Returns what went wrong, or nothing.
+QString createThroughDialog(MainWindow &w, const QString &kind, const Values &values)
+{
+    QStringList errors;
+    auto answered = fillAndAccept(values, &errors);
+    const int loads = loadsEnded(w);
+    if (!trigger(w, "New " + kind + "…"))
+        return "no New " + kind + "… action";
+    if (!QTest::qWaitFor([&] { return *answered; }, 20000))
+        return "no dialog";
+    if (!errors.isEmpty())
+        return kind + ": " + errors.join("; ");
+    if (!QTest::qWaitFor([&] { return loadsEnded(w) > loads && w.loadsPending() == 0; }, 30000))
+        return "not applied";
+    return {};
+}
+
+// Puts the editor's cursor in an element's text (the element the Model menu's commands act
+// on, as the tree's selection does) with Edit ▸ Find.
+bool selectInEditor(MainWindow &w, const QString &kind, const QString &id)
+{
+    if (!trigger(w, "Find…"))
+        return false;
+    auto *find = w.findChild<QLineEdit *>("FindText");
+    if (!find)
+        return false;
+    QTest::keyClick(find, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(find, "ID=\"" + id + "\"");
+    QTest::keyClick(find, Qt::Key_Return);
+    const auto at = elementAt(w.editor()->toPlainText(), w.editor()->textCursor().position());
+    return at && at->kind == kind && at->id == id;
+}
+
+double scoreOf(const QString &path)
+{
+    const ModelDescription model = parseModelFile(path.toStdString(), ParseOptions());
+    if (model.diagnostics.hasErrors())
+        return -1;
+    Simulation sim(model, SimulationOptions());
+    while (!sim.shouldQuit()) {
+        sim.step();
+        if (sim.testForCatastrophe())
+            break;
+    }
+    return sim.fitness();
+}
+
+int warningsOf(const QString &path)
+{
+    const ModelDescription model = parseModelFile(path.toStdString(), ParseOptions());
+    DiagnosticList checks;
+    checkPlausibility(model, PlausibilityLimits(), PlausibilityInputs(), checks);
+    return model.diagnostics.warningCount() + model.diagnostics.errorCount() +
+           checks.warningCount() + checks.errorCount();
+}
+
+} // namespace
+
+// createThroughDialog, failing the test with what went wrong (a macro, for the braces in the
+// values).
+#define CREATE(...)                                                                                \
+    do {                                                                                           \
+        const QString problem = createThroughDialog(__VA_ARGS__);                                  \
+        QVERIFY2(problem.isEmpty(), qPrintable(problem));                                          \
+    } while (false)
+
+class TestModelBuilding : public QObject {
+    Q_OBJECT
+
+private slots:
+    // The issue's first test: File ▸ New, then two bodies, a hinge with stops, a contact
+    // geom, a muscle and its driver, all through the dialogs; run, save; the saved file loads
+    // without warnings and scores what the hand-written file scores, bit for bit.
+    void modelBuiltThroughDialogsRunsLikeTheHandWrittenOne()
+    {
+        QTemporaryDir dir;
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForLoad(
+            w, [&] { return trigger(w, "New"); }, false));
+        QVERIFY(w.editor()->toPlainText().contains("<GLOBAL"));
+        // The status window says what the new model lacks.
+        QVERIFY(w.statusList()->count() > 0);
+
+        CREATE(w, "BODY",
+               {{"ID", "Thigh"},
+                {"Mass", "2"},
+                {"MOI", "0.02 0.02 0.005 0 0 0"},
+                {"Position", "0 0 0.8"},
+                {"Quaternion", "1 0 0 0"},
+                {"LinearVelocity", "0.5 0 0"},
+                {"AngularVelocity", "0 0 0"}});
+        // The first body is the distance body and the one followed.
+        const QString afterFirst = w.editor()->toPlainText();
+        QVERIFY(afterFirst.contains("DistanceTravelledBodyID=\"Thigh\""));
+        QVERIFY(afterFirst.contains("TrackBodyID=\"Thigh\""));
+        CREATE(w, "BODY",
+               {{"ID", "Shank"},
+                {"Mass", "1"},
+                {"MOI", "0.01 0.01 0.002 0 0 0"},
+                {"Position", "0 0 0.35"},
+                {"Quaternion", "1 0 0 0"},
+                {"LinearVelocity", "0.5 0 0"},
+                {"AngularVelocity", "0 0 0"}});
+        CREATE(w, "JOINT",
+               {{"Type", "Hinge"},
+                {"ID", "Knee"},
+                {"Body1ID", "Thigh"},
+                {"Body2ID", "Shank"},
+                {"HingeAnchor", "0 0 0.575"},
+                {"HingeAxis", "0 1 0"},
+                {"ParamLoStop", "-2"},
+                {"ParamHiStop", "0.2"}});
+        CREATE(w, "GEOM",
+               {{"Type", "Sphere"},
+                {"ID", "Foot"},
+                {"BodyID", "Shank"},
+                {"Position", "0 0 0.15"},
+                {"Quaternion", "1 0 0 0"},
+                {"Radius", "0.05"},
+                {"Mu", "1"},
+                {"ContactSoftERP", "0.2"},
+                {"ContactSoftCFM", "1e-8"}});
+        CREATE(w, "MUSCLE",
+               {{"Type", "MinettiAlexander"},
+                {"Strap", "TwoPoint"},
+                {"ID", "Extensor"},
+                {"OriginBodyID", "Thigh"},
+                {"Origin", "0.05 0 0.7"},
+                {"InsertionBodyID", "Shank"},
+                {"Insertion", "0.05 0 0.45"},
+                {"PCA", "0.001"},
+                {"FibreLength", "0.1"},
+                {"ForcePerUnitArea", "300000"},
+                {"VMaxFactor", "8.4"},
+                {"ActivationK", "0.17"}});
+        CREATE(w, "DRIVER",
+               {{"Type", "Cyclic"},
+                {"ID", "ExtensorDriver"},
+                {"TargetID", "Extensor"},
+                {"DurationValuePairs", "0.1 1 0.1 0"}});
+        QVERIFY2(w.lastStatus().time == 0 && w.modelInfo().bodies.size() == 2,
+                 qPrintable(w.statusList()->item(0)->text()));
+
+        // Run to the end.
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 60000));
+        const double score = w.lastStatus().fitness;
+
+        // Save asks where (the model is untitled).
+        const QString saved = dir.filePath("built.xml");
+        auto real = fileNamePrompts().saveFileName;
+        fileNamePrompts().saveFileName = [saved](QWidget *, const QString &, const QString &,
+                                                 const QString &) { return saved; };
+        QVERIFY(trigger(w, "Save"));
+        fileNamePrompts().saveFileName = real;
+        QVERIFY(QFileInfo::exists(saved));
+        QCOMPARE(warningsOf(saved), 0);
+        QCOMPARE(warningsOf(kHandWritten), 0);
+        const double handWritten = scoreOf(kHandWritten);
+        QVERIFY(handWritten > 0.1);
+        QCOMPARE(scoreOf(saved), handWritten); // the same file as the window ran
+        QVERIFY2(score == handWritten, qPrintable(QString("%1 in the window, %2 hand-written")
+                                                      .arg(score, 0, 'g', 17)
+                                                      .arg(handWritten, 0, 'g', 17)));
+    }
+
+    // Editing one attribute of one chimpanzee element through its dialog changes that value
+    // in the saved file and nothing else.
+    void chimpanzeeEditChangesThatValueOnly()
+    {
+        QTemporaryDir dir;
+        for (const QString &name : QDir(kChimpanzee).entryList(QDir::Files))
+            QVERIFY(QFile::copy(kChimpanzee + "/" + name, dir.filePath(name)));
+        const QString model = dir.filePath("model.xml");
+        QFile::setPermissions(model, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+        const QByteArray original = readFile(model);
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, model));
+        QVERIFY(selectInEditor(w, "JOINT", "LeftKneeJoint"));
+        QStringList errors;
+        auto answered = fillAndAccept({{"ParamHiStop", "0.25"}}, &errors);
+        const int loads = loadsEnded(w);
+        QVERIFY(trigger(w, "Edit Element…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join("\n")));
+        QVERIFY(QTest::qWaitFor([&] { return loadsEnded(w) > loads; }, 30000));
+        QVERIFY(trigger(w, "Save"));
+
+        // The expected file: the original with that one value replaced.
+        const QByteArray start = "ID=\"LeftKneeJoint\"";
+        const qsizetype element = original.indexOf(start);
+        QVERIFY(element > 0);
+        const qsizetype elementStart = original.lastIndexOf('<', element);
+        const qsizetype value = original.indexOf("ParamHiStop=\"", elementStart) + 13;
+        QVERIFY(value > elementStart && value < original.indexOf('>', element));
+        const qsizetype valueEnd = original.indexOf('"', value);
+        QByteArray expected = original;
+        expected.replace(value, valueEnd - value, "0.25");
+        QVERIFY(expected != original);
+        QCOMPARE(readFile(model), expected);
+    }
+
+    // Every dialog refuses an invalid value, and says what the parser says of it.
+    void everyDialogRefusesAnInvalidValueWithTheParsersMessage()
+    {
+        QTemporaryDir dir;
+        const QString model = dir.filePath("refuse.xml");
+        QVERIFY(writeFile(model, R"xml(<?xml version="1.0"?>
+<GAITSYMODE>
+<IOCONTROL OldStyleInputs="false"/>
+<GLOBAL IntegrationStepSize="1e-4" GravityVector="0 0 -9.81" ERP="0.2" CFM="1e-10"
+ ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false"
+ FitnessType="DistanceTravelled" DistanceTravelledBodyID="Thigh" TimeLimit="1" BMR="0"
+ MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"/>
+<ENVIRONMENT Plane="0 0 1 0"/>
+<BODY ID="Thigh" Density="-1" Mass="5" MOI="0.1 0.1 0.02 0 0 0"
+ Position="0 0 1" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<BODY ID="Shank" Density="-1" Mass="3" MOI="0.05 0.05 0.01 0 0 0"
+ Position="0 0 0.5" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<MUSCLE ID="Muscle1" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="Thigh"
+ Origin="Thigh 0.05 0 0.1" InsertionBodyID="Shank" Insertion="Shank 0.05 0 -0.1" PCA="0.001"
+ FibreLength="0.1" ForcePerUnitArea="300000" VMaxFactor="8.4" ActivationK="0.17"/>
+<DATATARGET ID="DataTarget1" Type="Scalar" DataType="XP" Target="Thigh" TargetTimes="0 1"
+ TargetValues="0 0.1"/>
+</GAITSYMODE>
+)xml"));
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, model));
+        const QString before = w.editor()->toPlainText();
+        int dialogs = 0;
+        for (const ElementDescription &e : elementDescriptions()) {
+            const std::vector<std::string> none = {""};
+            for (const std::string &type : e.types.empty() ? none : e.types) {
+                const std::string strap = e.straps.empty() ? "" : e.straps.front();
+                // The value to spoil: the first number the element must have.
+                const AttributeDescription *spoilt = nullptr;
+                for (const AttributeDescription *a : attributesFor(e, type, strap))
+                    if (!spoilt && isAlwaysWritten(*a) && a->use == Use::Model &&
+                        (a->kind == ValueKind::Number || a->kind == ValueKind::PositiveNumber ||
+                         a->kind == ValueKind::Angle || a->kind == ValueKind::Vector3 ||
+                         a->kind == ValueKind::NumberList || a->kind == ValueKind::Integer))
+                        spoilt = a;
+                if (!spoilt)
+                    for (const AttributeDescription *a : attributesFor(e, type, strap))
+                        if (!spoilt && a->use == Use::Model &&
+                            (a->kind == ValueKind::Number || a->kind == ValueKind::Vector3 ||
+                             a->kind == ValueKind::NumberList || a->kind == ValueKind::Point))
+                            spoilt = a;
+                // INTERFACE and a Fixed joint have only lists of elements, which hold no wrong
+                // value.
+                if (e.name == "INTERFACE" || (e.name == "JOINT" && type == "Fixed"))
+                    continue;
+                // STATE: written by model-state files, not made in a dialog.
+                if (std::none_of(e.attributes.begin(), e.attributes.end(),
+                                 [](const AttributeDescription &a) { return a.use == Use::Model; }))
+                    continue;
+                // IOCONTROL reads its one number only with a sanity check.
+                const QString bad = "x1";
+                Values before;
+                if (e.name == "IOCONTROL") {
+                    spoilt = findAttribute(e, type, strap, "SanityCheckTolerance");
+                    before = {{"SanityCheckLeft", "Left"},
+                              {"SanityCheckRight", "Right"},
+                              {"SanityCheckAxis", "y"}};
+                }
+                QVERIFY2(spoilt, qPrintable(QString::fromStdString(e.name + " " + type)));
+                const QString name = QString::fromStdString(e.name + " " + type);
+                QStringList shown, problems, failures;
+                bool refused = false;
+                auto answered = whenModal([&](QWidget *modal) {
+                    auto *dialog = qobject_cast<ElementDialog *>(modal);
+                    if (!dialog) {
+                        failures << "not an element dialog";
+                        modal->close();
+                        return;
+                    }
+                    if (!type.empty()) {
+                        const QString p = setField(modal, "Type", QString::fromStdString(type));
+                        if (!p.isEmpty())
+                            failures << p;
+                    }
+                    // Every field the element needs, from the description's examples.
+                    for (const AttributeDescription *a : attributesFor(e, type, strap)) {
+                        const QString field = QString::fromStdString(attributeName(a->name));
+                        auto *widget = dialog->field(field);
+                        if (!widget || a->name == "Type" || a->name == "Strap")
+                            continue;
+                        const bool needed = isAlwaysWritten(*a) || field == "TargetID" ||
+                                            field == "ViaPointBody0" || field == "CylinderAxis" ||
+                                            (e.name == "DATATARGET" && type == "Scalar" &&
+                                             (field == "TargetTimes" || field == "TargetValues"));
+                        auto *line = qobject_cast<QLineEdit *>(widget);
+                        if (!needed || (line && !line->text().isEmpty()))
+                            continue;
+                        if (auto *box = qobject_cast<QComboBox *>(widget);
+                            box && !box->currentData().toString().isEmpty())
+                            continue;
+                        const QString p =
+                            setField(modal, field, QString::fromStdString(a->example));
+                        if (!p.isEmpty())
+                            failures << p;
+                    }
+                    for (const auto &[field, value] : before)
+                        if (const QString p = setField(modal, field, value); !p.isEmpty())
+                            failures << p;
+                    const QString p =
+                        setField(modal, QString::fromStdString(attributeName(spoilt->name)), bad);
+                    if (!p.isEmpty())
+                        failures << p;
+                    QTest::mouseClick(okButton(modal), Qt::LeftButton);
+                    refused = modal->isVisible();
+                    shown = dialog->problems();
+                    // The parser's own word on the text OK would have made.
+                    const QString candidate =
+                        editedText(w.editor()->toPlainText(), dialog->edits());
+                    const ModelDescription parsed = parseModelText(
+                        candidate.toStdString(), model.toStdString(), ParseOptions());
+                    for (const Diagnostic &d : parsed.diagnostics.items())
+                        if (d.severity == Severity::Error &&
+                            d.attribute == attributeName(spoilt->name))
+                            problems << QString::fromStdString(d.message);
+                    dialog->reject();
+                });
+                QVERIFY(trigger(w, QString::fromStdString("New " + e.name + "…")));
+                QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+                QVERIFY2(failures.isEmpty(), qPrintable(name + ": " + failures.join("; ")));
+                QVERIFY2(refused, qPrintable(name + " accepted " + bad));
+                QVERIFY2(!problems.isEmpty(), qPrintable(name + ": the parser finds no error in " +
+                                                         QString::fromStdString(spoilt->name) +
+                                                         "; the dialog shows " + shown.join(" | ")));
+                QVERIFY2(shown.join("\n").contains(problems.front()),
+                         qPrintable(name + " shows " + shown.join(" | ") + "; the parser says " +
+                                    problems.front()));
+                ++dialogs;
+            }
+        }
+        QVERIFY(dialogs >= 30);
+        QCOMPARE(w.editor()->toPlainText(), before);
+    }
+};
+
+int runModelBuildingTests(int argc, char **argv)
+{
+    TestModelBuilding test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_modelbuilding.moc"
