@@ -6,6 +6,7 @@ add_library(simcore STATIC
     config/Diagnostics.cpp
     config/ElementReader.cpp
     config/ModelParser.cpp
+    config/ModelReferences.cpp
     config/ParseBody.cpp
     config/ParseContext.cpp
     config/ParseDriver.cpp

@@ -16,6 +16,7 @@ add_executable(tst_simcore
     tst_outputpaths.cpp
     tst_plausibility.cpp
     tst_attributeschema.cpp
+    tst_references.cpp
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
 target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
