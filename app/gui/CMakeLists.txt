@@ -2,7 +2,6 @@
 add_library(gaitsym_gui_lib STATIC
     EditorPanel.cpp
     editing/ElementDialog.cpp
-    editing/ElementPlacement.cpp
     editing/ModelEditing.cpp
     editing/ModelTextEdits.cpp
     MainWindow.cpp

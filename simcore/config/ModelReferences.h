@@ -38,6 +38,9 @@ struct IdReference {
 // Every reference in the document, in text order. The element's own ID is its definition, not
 // a reference; "World" (the world, not an element) is not a reference either, and neither is a
 // token the parser reads as a number.
+// The element's ID as the parser registers it (one token), or empty.
+std::string elementIdOf(const XmlElement &element);
+
 std::vector<IdReference> findReferences(const XmlDocument &doc, const std::string &text);
 
 // The element a reference names, as the parser resolves it: for each of its kinds in turn, the

@@ -20,6 +20,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QMenuBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -144,7 +145,7 @@ bool selectInEditor(MainWindow &w, const QString &kind, const QString &id)
     if (!find)
         return false;
     QTest::keyClick(find, Qt::Key_A, Qt::ControlModifier);
-    QTest::keyClicks(find, "ID=\"" + id + "\"");
+    QTest::keyClicks(find, " ID=\"" + id + "\""); // not Body1ID="..."
     QTest::keyClick(find, Qt::Key_Return);
     const auto at = elementAt(w.editor()->toPlainText(), w.editor()->textCursor().position());
     return at && at->kind == kind && at->id == id;
@@ -321,6 +322,107 @@ private slots:
         expected.replace(value, valueEnd - value, "0.25");
         QVERIFY(expected != original);
         QCOMPARE(readFile(model), expected);
+    }
+
+    // A create, an edit, a rename and a delete with dependents, each one named step: undone,
+    // the text is the original exactly; redone, the edited text.
+    void undoAndRedoGiveBackEveryText()
+    {
+        QTemporaryDir dir;
+        const QString model = copyOf(dir.path(), kHandWritten, "undo.xml");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, model));
+        const QString original = w.editor()->toPlainText();
+        auto hasAction = [&](const QString &text) { return findAction(w, text) != nullptr; };
+
+        CREATE(w, "MARKER", {{"ID", "AnkleMarker"}, {"BodyID", "Shank"}, {"Position", "Shank 0 0 -0.2"}});
+        QVERIFY(hasAction("Undo Create MARKER AnkleMarker"));
+
+        QStringList errors;
+        auto answered = fillAndAccept({{"TimeLimit", "1"}}, &errors);
+        QVERIFY(trigger(w, "New GLOBAL…")); // the model's one GLOBAL, edited
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
+        QVERIFY(hasAction("Undo Edit GLOBAL"));
+
+        QVERIFY(selectInEditor(w, "BODY", "Shank"));
+        answered = whenModal([](QWidget *modal) {
+            auto *line = modal->findChild<QLineEdit *>();
+            QTest::keyClick(line, Qt::Key_A, Qt::ControlModifier);
+            QTest::keyClicks(line, "Tibia");
+            QTest::mouseClick(okButton(modal), Qt::LeftButton);
+        });
+        QVERIFY(trigger(w, "Rename Element…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY(hasAction("Undo Rename BODY Shank to Tibia"));
+        const QString renamed = w.editor()->toPlainText();
+        QVERIFY(!renamed.contains("Shank"));
+        QCOMPARE(renamed.count("Tibia"), original.count("Shank") + 2); // the marker's two
+
+        QVERIFY(selectInEditor(w, "BODY", "Tibia"));
+        QString question;
+        auto asked = answerQuestion(QMessageBox::Yes, &question);
+        QVERIFY(trigger(w, "Delete Element…"));
+        QVERIFY(QTest::qWaitFor([&] { return *asked; }, 20000));
+        // Everything on the shank goes with it.
+        for (const char *dependent : {"JOINT Knee", "GEOM Foot", "MUSCLE Extensor",
+                                         "DRIVER ExtensorDriver", "MARKER AnkleMarker"})
+            QVERIFY2(question.contains(QLatin1String(dependent)), qPrintable(question));
+        QVERIFY(hasAction("Undo Delete BODY Tibia"));
+        const QString edited = w.editor()->toPlainText();
+        QVERIFY(!edited.contains("Tibia") && !edited.contains("<JOINT") &&
+                !edited.contains("<DRIVER"));
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000));
+
+        // Undone in turn, each named for its step.
+        for (const char *step : {"Delete BODY Tibia", "Rename BODY Shank to Tibia",
+                                    "Edit GLOBAL", "Create MARKER AnkleMarker"})
+            QVERIFY2(trigger(w, "Undo " + QString(step)), step);
+        QCOMPARE(w.editor()->toPlainText(), original);
+        for (const char *step : {"Create MARKER AnkleMarker", "Edit GLOBAL",
+                                    "Rename BODY Shank to Tibia", "Delete BODY Tibia"})
+            QVERIFY2(trigger(w, "Redo " + QString(step)), step);
+        QCOMPARE(w.editor()->toPlainText(), edited);
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000));
+        w.document()->setTemporary(false);
+        auto discard = answerQuestion(QMessageBox::Discard);
+        w.close();
+    }
+
+    // Deleting the body whose distance is the score asks which body takes its place.
+    void deletingTheDistanceBodyAsksForAnother()
+    {
+        QTemporaryDir dir;
+        const QString model = copyOf(dir.path(), kHandWritten, "distance.xml");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, model));
+        QVERIFY(selectInEditor(w, "BODY", "Thigh"));
+        // The dependents listed, then: which body instead (Shank, the one left).
+        auto chose = std::make_shared<bool>(false);
+        auto asked = whenModal([chose](QWidget *modal) {
+            whenModal([chose](QWidget *next) {
+                *chose = true;
+                QTest::mouseClick(okButton(next), Qt::LeftButton);
+            });
+            auto *box = qobject_cast<QMessageBox *>(modal);
+            QTest::mouseClick(box->button(QMessageBox::Yes), Qt::LeftButton);
+        });
+        const int loads = loadsEnded(w);
+        QVERIFY(trigger(w, "Delete Element…"));
+        QVERIFY(*asked && *chose);
+        QVERIFY(QTest::qWaitFor([&] { return loadsEnded(w) > loads; }, 30000));
+        const QString text = w.editor()->toPlainText();
+        QVERIFY(text.contains("DistanceTravelledBodyID=\"Shank\""));
+        QVERIFY(text.contains("TrackBodyID=\"Shank\""));
+        QVERIFY(!text.contains("Thigh"));
+        QVERIFY2(w.modelInfo().bodies == QStringList{"Shank"},
+                 qPrintable(w.statusList()->item(0)->text()));
+        auto discard = answerQuestion(QMessageBox::Discard);
+        w.close();
     }
 
     // Every dialog refuses an invalid value, and says what the parser says of it.

@@ -2,9 +2,9 @@
 // parser's word on the text OK would make, and the small plot of a driver's value.
 #include "ElementDialog.h"
 
-#include "ElementPlacement.h"
 #include "config/AttributeSchema.h"
 #include "config/ModelDescription.h"
+#include "config/ModelReferences.h"
 #include "config/StringGrammar.h"
 #include "config/XmlReader.h"
 #include "model/drivers/Driver.h"
@@ -107,6 +107,15 @@ bool plainNumbersInOldStyle(const QString &element, const QString &attribute)
     if (element == "JOINT")
         return attribute != "Axis";
     return element == "GEOM" || element == "MUSCLE";
+}
+
+// "Joint1", "Joint2" ...: the first that no element uses.
+QString newId(const XmlDocument &document, const QString &kind)
+{
+    const QString base = kind.left(1) + kind.mid(1).toLower();
+    for (int n = 1;; ++n)
+        if (isValidId(document, s(kind), s(base + QString::number(n))))
+            return base + QString::number(n);
 }
 
 struct Field {
@@ -448,8 +457,7 @@ void ElementDialog::buildForm()
             else if (d->element)
                 initial = d->original(name);
             else if (a->kind == ValueKind::Identifier)
-                initial =
-                    q(uniqueElementId(d->document, s(d->name.left(1) + d->name.mid(1).toLower())));
+                initial = newId(d->document, d->name);
             else if (isAlwaysWritten(*a) && isPlainValue(*a, a->defaultValue))
                 initial = q(a->defaultValue);
 
@@ -641,8 +649,10 @@ QList<TextEdit> ElementDialog::edits() const
             if (!tokens.empty() && startsWithLetter(tokens[0]) && name != "ID")
                 references.push_back(tokens[0]);
         }
-        const Placement at = placementOf(d->document, d->setup.modelText, s(d->name), references);
-        return {TextEdit{int(at.position), 0, "\n" + at.indentation + elementText(d->name, now)}};
+        const Insertion at =
+            insertionPoint(d->document, s(d->setup.modelText), s(d->name), references);
+        return {TextEdit{int(at.position), 0,
+                         "\n" + q(at.indentation) + elementText(d->name, now)}};
     }
     QList<TextEdit> edits;
     const XmlElement &e = *d->element;

@@ -2,16 +2,20 @@
 // them as one edit block and applies the model.
 #include "ModelEditing.h"
 
-#include "ElementPlacement.h"
 #include "config/AttributeSchema.h"
+#include "config/ModelReferences.h"
 #include "config/XmlReader.h"
 
 #include <QAction>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QTextDocument>
+
+#include <set>
 
 namespace gaitsym::gui {
 
@@ -191,10 +195,11 @@ bool ModelEditing::newElement(const QString &kind)
                 }
             }
             if (!interface) {
-                const Placement at = placementOf(parsed->document, parsed->text, "INTERFACE", {});
+                const Insertion at =
+                    insertionPoint(parsed->document, s(parsed->text), "INTERFACE", {});
                 edits.append(
                     {int(at.position), 0,
-                     "\n" + at.indentation + elementText("INTERFACE", {{"TrackBodyID", id}})});
+                     "\n" + q(at.indentation) + elementText("INTERFACE", {{"TrackBodyID", id}})});
             }
         }
     }
@@ -231,8 +236,38 @@ bool ModelEditing::editElement(const SelectedElement &element)
 
 bool ModelEditing::renameElement(const SelectedElement &element)
 {
-    (void)element;
-    return false;
+    auto parsed = parse("Rename " + element.kind);
+    if (!parsed)
+        return false;
+    const int index = findElement(parsed->document, element);
+    if (index < 0 || element.id.isEmpty()) {
+        emit message(element.kind + " has no ID to rename");
+        return false;
+    }
+    bool ok = false;
+    const QString title = "Rename " + element.kind + " " + element.id;
+    const QString id =
+        QInputDialog::getText(m_parent, title,
+                              "New ID (every reference to it, inside position strings too, "
+                              "changes with it):",
+                              QLineEdit::Normal, element.id, &ok)
+            .trimmed();
+    if (!ok || id == element.id)
+        return false;
+    const std::string problem =
+        idProblem(parsed->document, s(element.kind), s(id), size_t(index));
+    if (!problem.empty()) {
+        QMessageBox::warning(m_parent, title, "Cannot rename to " + id + ": " + q(problem));
+        return false;
+    }
+    QList<TextEdit> edits;
+    for (const TextReplacement &r :
+         renameEdits(parsed->document, s(parsed->text), size_t(index), s(id)))
+        edits.append({int(r.range.begin), int(r.range.end - r.range.begin), q(r.text)});
+    makeEdits(edits, "Rename " + element.kind + " " + element.id + " to " + id);
+    if (m_hooks.select)
+        m_hooks.select({element.kind, id});
+    return true;
 }
 
 bool ModelEditing::duplicateElement(const SelectedElement &element)
@@ -244,7 +279,7 @@ bool ModelEditing::duplicateElement(const SelectedElement &element)
     if (index < 0)
         return false;
     const XmlElement &e = parsed->document.elements[size_t(index)];
-    const QString id = q(uniqueElementId(parsed->document, s(element.id) + "_"));
+    const QString id = q(uniqueId(parsed->document, s(element.id)));
     // The element's own text, with its ID replaced.
     QString copy = parsed->text.mid(int(e.range.begin), int(e.range.end - e.range.begin));
     for (const XmlAttribute &a : e.attributes)
@@ -264,8 +299,78 @@ bool ModelEditing::duplicateElement(const SelectedElement &element)
 
 bool ModelEditing::deleteElement(const SelectedElement &element)
 {
-    (void)element;
-    return false;
+    auto parsed = parse("Delete " + element.kind);
+    if (!parsed)
+        return false;
+    const XmlDocument &document = parsed->document;
+    const int index = findElement(document, element);
+    if (index < 0)
+        return false;
+    const QString title = ("Delete " + element.kind + " " + element.id).trimmed();
+    const Dependents dependents = dependentsOf(document, s(parsed->text), size_t(index));
+    std::set<size_t> doomed(dependents.elements.begin(), dependents.elements.end());
+    doomed.insert(size_t(index));
+    auto named = [&](size_t i) {
+        const XmlElement &e = document.elements[i];
+        return (q(e.name) + " " + q(elementIdOf(e))).trimmed();
+    };
+    // What goes with it, listed before anything is deleted.
+    if (doomed.size() > 1) {
+        QStringList list;
+        for (size_t i : doomed)
+            if (i != size_t(index))
+                list << "  " + named(i);
+        QMessageBox box(QMessageBox::Question, title,
+                        QString("%1 elements depend on %2 and are deleted with it:")
+                            .arg(list.size())
+                            .arg(named(size_t(index))),
+                        QMessageBox::Yes | QMessageBox::Cancel, m_parent);
+        box.setInformativeText(list.join("\n") + "\n\nEdit ▸ Undo brings them all back.");
+        box.button(QMessageBox::Yes)->setText("Delete All");
+        box.setDefaultButton(QMessageBox::Cancel);
+        if (box.exec() != QMessageBox::Yes)
+            return false;
+    }
+    QList<TextEdit> edits;
+    // The settings that named a deleted body name another one.
+    if (!dependents.settings.empty()) {
+        QStringList bodies;
+        for (size_t i = 0; i < document.elements.size(); ++i)
+            if (document.elements[i].name == "BODY" && !doomed.count(i))
+                bodies << q(elementIdOf(document.elements[i]));
+        QStringList settings;
+        for (const IdReference &r : dependents.settings)
+            settings << q(document.elements[r.element].name) + " " +
+                            q(document.elements[r.element].attributes[r.attribute].name);
+        if (!bodies.isEmpty()) {
+            bool ok = false;
+            const QString body = QInputDialog::getItem(
+                m_parent, title,
+                settings.join(" and ") + " name " + element.id + ". Which body instead?", bodies,
+                0, false, &ok);
+            if (!ok)
+                return false;
+            for (const IdReference &r : dependents.settings)
+                edits.append({int(r.range.begin), int(r.range.end - r.range.begin), body});
+        } else {
+            emit message(settings.join(" and ") + " name no body now: the model cannot run "
+                                                   "until a BODY is added and named there");
+        }
+    }
+    // Each element with the white space before it on its line and that line's break.
+    for (size_t i : doomed) {
+        const XmlElement &e = document.elements[i];
+        qsizetype begin = qsizetype(e.range.begin);
+        while (begin > 0 && (parsed->text[begin - 1] == ' ' || parsed->text[begin - 1] == '\t'))
+            --begin;
+        if (begin > 0 && parsed->text[begin - 1] == '\n')
+            --begin;
+        else
+            begin = qsizetype(e.range.begin);
+        edits.append({int(begin), int(e.range.end - begin), QString()});
+    }
+    makeEdits(edits, title);
+    return true;
 }
 
 void ModelEditing::makeEdits(const QList<TextEdit> &edits, const QString &name)
