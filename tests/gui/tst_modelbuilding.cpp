@@ -13,12 +13,14 @@
 
 #include <QAbstractItemView>
 #include <QApplication>
+#include <QChartView>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLineSeries>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QMenuBar>
@@ -26,6 +28,9 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextCursor>
+#include <QTimer>
+#include <QToolButton>
 
 #include <set>
 
@@ -386,9 +391,6 @@ private slots:
             QVERIFY2(trigger(w, "Redo " + QString(step)), step);
         QCOMPARE(w.editor()->toPlainText(), edited);
         QVERIFY(QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000));
-        w.document()->setTemporary(false);
-        auto discard = answerQuestion(QMessageBox::Discard);
-        w.close();
     }
 
     // Deleting the body whose distance is the score asks which body takes its place.
@@ -421,8 +423,167 @@ private slots:
         QVERIFY(!text.contains("Thigh"));
         QVERIFY2(w.modelInfo().bodies == QStringList{"Shank"},
                  qPrintable(w.statusList()->item(0)->text()));
-        auto discard = answerQuestion(QMessageBox::Discard);
-        w.close();
+    }
+
+    // Duplicate copies the element under a new unique ID, as one named step.
+    void duplicateGivesANewUniqueId()
+    {
+        QTemporaryDir dir;
+        const QString model = copyOf(dir.path(), kHandWritten, "duplicate.xml");
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, model));
+        const QString before = w.editor()->toPlainText();
+        QVERIFY(selectInEditor(w, "GEOM", "Foot"));
+        const int loads = loadsEnded(w);
+        QVERIFY(trigger(w, "Duplicate Element"));
+        QVERIFY(QTest::qWaitFor([&] { return loadsEnded(w) > loads; }, 30000));
+        const QString after = w.editor()->toPlainText();
+        QCOMPARE(after.count("<GEOM"), 2);
+        QVERIFY(after.contains("ID=\"Foot_2\""));
+        QVERIFY(findAction(w, "Undo Duplicate GEOM Foot"));
+        // The copy differs from the original in its ID alone: the text grew by the element,
+        // "_2", a line break and the indentation.
+        QCOMPARE(after.size() - before.size(),
+                 before.mid(before.indexOf("<GEOM"),
+                            before.indexOf("/>", before.indexOf("<GEOM")) + 2 -
+                                before.indexOf("<GEOM"))
+                         .size() +
+                     2 /* "_2" */ + 1 /* line break */ + 2 /* indentation */);
+        QVERIFY(trigger(w, "Undo Duplicate GEOM Foot"));
+        QCOMPARE(w.editor()->toPlainText(), before);
+        QVERIFY(QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000));
+    }
+
+    // A driver's dialog plots its value over one cycle: 1 for 0.1 s, then 0 for 0.1 s.
+    void driverDialogPlotsOneCycle()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, kHandWritten));
+        QVERIFY(selectInEditor(w, "DRIVER", "ExtensorDriver"));
+        QList<QPointF> points;
+        auto answered = whenModal([&](QWidget *modal) {
+            if (auto *view = modal->findChild<QChartView *>("DriverPlot"))
+                if (auto *series = qobject_cast<QLineSeries *>(view->chart()->series().value(0)))
+                    points = series->points();
+            static_cast<QDialog *>(modal)->reject();
+        });
+        QVERIFY(trigger(w, "Edit Element…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY(points.size() > 100);
+        QCOMPARE(points.front().x(), 0.0);
+        QVERIFY(qAbs(points.back().x() - 0.2) < 1e-12);
+        for (const QPointF &p : points) {
+            if (p.x() < 0.099)
+                QCOMPARE(p.y(), 1.0);
+            else if (p.x() > 0.101 && p.x() < 0.199)
+                QCOMPARE(p.y(), 0.0);
+        }
+    }
+
+    // "Use cursor" writes the 3D cursor's point in the world, or in the element's body's frame
+    // at the model's start.
+    void useCursorWritesThePointInTheChosenFrame()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, kHandWritten));
+        // Thigh's centre is at (0, 0, 0.8), unturned, at the start.
+        w.viewport()->placeCursor(Eigen::Vector3d(0.1, 0.02, 0.7), "Thigh");
+        QStringList values;
+        auto answered = whenModal([&](QWidget *modal) {
+            auto *line = modal->findChild<QLineEdit *>("Position");
+            for (int choice = 0; choice < 2; ++choice) {
+                auto *button = modal->findChild<QToolButton *>("PositionUseCursor");
+                // The button's menu: the first or the second entry.
+                QTimer::singleShot(200, [choice] {
+                    if (QWidget *menu = QApplication::activePopupWidget()) {
+                        for (int i = 0; i <= choice; ++i)
+                            QTest::keyClick(menu, Qt::Key_Down);
+                        QTest::keyClick(menu, Qt::Key_Return);
+                    }
+                });
+                QTest::mouseClick(button, Qt::LeftButton);
+                QTest::qWait(400);
+                values << line->text();
+            }
+            static_cast<QDialog *>(modal)->reject();
+        });
+        QVERIFY(trigger(w, "New MARKER…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QCOMPARE(values.size(), 2);
+        auto numbers = [](const QString &text) {
+            QList<double> list;
+            for (const QString &t : text.split(' ', Qt::SkipEmptyParts))
+                list << t.toDouble();
+            return list;
+        };
+        const QList<double> world = numbers(values[0]);
+        QCOMPARE(world.size(), 3);
+        QVERIFY(qAbs(world[0] - 0.1) < 1e-12 && qAbs(world[1] - 0.02) < 1e-12 &&
+                qAbs(world[2] - 0.7) < 1e-12);
+        QVERIFY2(values[1].startsWith("Thigh "), qPrintable(values[1]));
+        const QList<double> local = numbers(values[1].mid(6));
+        QCOMPARE(local.size(), 3);
+        QVERIFY(qAbs(local[0] - 0.1) < 1e-12 && qAbs(local[1] - 0.02) < 1e-12 &&
+                qAbs(local[2] + 0.1) < 1e-12);
+    }
+
+    // Under OldStyleInputs (the default before IOCONTROL says otherwise) GaitSym 2014 reads a
+    // geom's Position as plain numbers, so the dialog does not write a body ID there.
+    void oldStyleFilesGetPlainNumbers()
+    {
+        QTemporaryDir dir;
+        QString text = QString::fromUtf8(readFile(kHandWritten));
+        text.remove("<IOCONTROL OldStyleInputs=\"false\"/>");
+        const QString model = dir.filePath("old.xml");
+        QVERIFY(writeFile(model, text.toUtf8()));
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, model));
+        QStringList problems;
+        bool refused = false;
+        auto answered = whenModal([&](QWidget *modal) {
+            for (const auto &[field, value] :
+                 Values{{"Radius", "0.05"}, {"Position", "Shank 0 0 -0.2"}})
+                setField(modal, field, value);
+            QTest::mouseClick(okButton(modal), Qt::LeftButton);
+            refused = modal->isVisible();
+            problems = qobject_cast<ElementDialog *>(modal)->problems();
+            static_cast<QDialog *>(modal)->reject();
+        });
+        QVERIFY(trigger(w, "New GEOM…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY(refused);
+        QVERIFY2(problems.join("\n").contains("reads plain numbers here, in the frame of BodyID"),
+                 qPrintable(problems.join("\n")));
+    }
+
+    // While the text is not well-formed XML the commands are disabled and say why.
+    void commandsWaitForWellFormedText()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, kHandWritten));
+        QAction *edit = findAction(w, "Edit Element…");
+        QVERIFY(edit && edit->isEnabled());
+        QTextCursor cursor(w.editor()->document());
+        cursor.movePosition(QTextCursor::End);
+        w.editor()->setTextCursor(cursor);
+        QTest::keyClicks(w.editor(), "<BODY");
+        QVERIFY(QTest::qWaitFor([&] { return !edit->isEnabled(); }, 5000));
+        QVERIFY2(edit->statusTip().contains("not well-formed XML (line"),
+                 qPrintable(edit->statusTip()));
+        QVERIFY(!findAction(w, "New BODY…")->isEnabled() ||
+                !findAction(w, "New Element")->isEnabled());
+        QVERIFY(trigger(w, "Undo"));
+        QVERIFY(QTest::qWaitFor([&] { return edit->isEnabled(); }, 5000));
     }
 
     // Every dialog refuses an invalid value, and says what the parser says of it.

@@ -219,7 +219,8 @@ private slots:
             }
         }
         const std::pair<const char *, QKeySequence::StandardKey> standard[] = {
-            {"Open…", QKeySequence::Open},      {"Save", QKeySequence::Save},
+            {"New", QKeySequence::New},         {"Open…", QKeySequence::Open},
+            {"Save", QKeySequence::Save},
             {"Save As…", QKeySequence::SaveAs}, {"Find…", QKeySequence::Find},
             {"Undo", QKeySequence::Undo},       {"Redo", QKeySequence::Redo},
             {"Quit", QKeySequence::Quit}};
@@ -231,9 +232,7 @@ private slots:
             else
                 QCOMPARE(findAction(w, name)->shortcuts(), keys);
         }
-        // Ctrl+N stays free for a new empty model; GaitSym 2014's Ctrl+F is Find.
-        for (const QKeySequence &k : QKeySequence::keyBindings(QKeySequence::New))
-            QVERIFY2(!owner.contains(k.toString()), qPrintable(owner.value(k.toString())));
+        // Ctrl+N is File ▸ New (an empty model); GaitSym 2014's Ctrl+F is Find.
         QCOMPARE(findAction(w, "New from Geometry…")->shortcut(), QKeySequence("Ctrl+Shift+N"));
         QCOMPARE(findAction(w, "Step Frame")->shortcut(), QKeySequence("Ctrl+Shift+T"));
 

@@ -14,6 +14,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTextDocument>
+#include <QTimer>
 
 #include <set>
 
@@ -97,11 +98,51 @@ ModelEditing::ModelEditing(QPlainTextEdit *editor, QWidget *dialogParent, Hooks 
             &ModelEditing::updateUndoNames);
     connect(m_editor, &QPlainTextEdit::undoAvailable, this, &ModelEditing::updateUndoNames);
     connect(m_editor, &QPlainTextEdit::redoAvailable, this, &ModelEditing::updateUndoNames);
+    m_availability = new QTimer(this);
+    m_availability->setSingleShot(true);
+    m_availability->setInterval(300);
+    connect(m_availability, &QTimer::timeout, this, &ModelEditing::updateAvailability);
+    connect(m_editor->document(), &QTextDocument::contentsChanged, m_availability,
+            qOverload<>(&QTimer::start));
+}
+
+namespace {
+
+// The reader's complaint when the text is not well-formed XML, or empty.
+QString wellFormednessProblem(const QString &text)
+{
+    DiagnosticList problems;
+    readXmlText(text.toStdString(), "", ParseLimits(), problems);
+    for (const Diagnostic &d : problems.items())
+        if (d.severity == Severity::Error && d.message.find("not well formed") != std::string::npos)
+            return QString("The model text is not well-formed XML (line %1: %2); correct it in "
+                           "the editor first.")
+                .arg(d.location.line)
+                .arg(QString::fromStdString(d.message));
+    return {};
+}
+
+} // namespace
+
+void ModelEditing::updateAvailability()
+{
+    const QString reason = wellFormednessProblem(m_editor->toPlainText());
+    if (reason == m_unavailable)
+        return;
+    m_unavailable = reason;
+    QList<QAction *> actions = m_elementActions;
+    if (m_newMenu)
+        actions << m_newMenu->menuAction();
+    for (QAction *a : actions) {
+        a->setEnabled(reason.isEmpty());
+        a->setStatusTip(reason);
+    }
+    emit availabilityChanged(reason);
 }
 
 void ModelEditing::addActions(QMenu *menu)
 {
-    QMenu *create = menu->addMenu("&New Element");
+    QMenu *create = m_newMenu = menu->addMenu("&New Element");
     for (const ElementDescription &e : elementDescriptions()) {
         // STATE is written by model-state files, not made by hand.
         if (std::none_of(e.attributes.begin(), e.attributes.end(),
@@ -144,18 +185,12 @@ std::optional<ModelEditing::Parsed> ModelEditing::parse(const QString &action)
 {
     Parsed parsed;
     parsed.text = m_editor->toPlainText();
+    if (const QString problem = wellFormednessProblem(parsed.text); !problem.isEmpty()) {
+        QMessageBox::warning(m_parent, action, problem);
+        return std::nullopt;
+    }
     DiagnosticList problems;
     parsed.document = readXmlText(s(parsed.text), "", ParseLimits(), problems);
-    for (const Diagnostic &d : problems.items())
-        if (d.severity == Severity::Error &&
-            d.message.find("not well formed") != std::string::npos) {
-            QMessageBox::warning(m_parent, action,
-                                 QString("The model text is not well-formed XML (line %1: %2); "
-                                         "correct it in the editor first.")
-                                     .arg(d.location.line)
-                                     .arg(q(d.message)));
-            return std::nullopt;
-        }
     return parsed;
 }
 

@@ -15,6 +15,7 @@
 class QAction;
 class QMenu;
 class QPlainTextEdit;
+class QTimer;
 class QWidget;
 
 namespace gaitsym::gui {
@@ -63,8 +64,13 @@ public:
     QString undoName() const;
     QString redoName() const;
 
+    // Why the commands are disabled now (the text is not well-formed XML), or empty.
+    const QString &unavailableReason() const { return m_unavailable; }
+
 signals:
     void message(const QString &text);
+    // The commands became available, or not (`reason` says why).
+    void availabilityChanged(const QString &reason);
 
 private:
     struct Parsed;
@@ -72,11 +78,16 @@ private:
     // well-formed.
     std::optional<Parsed> parse(const QString &action);
     void updateUndoNames();
+    // Enables the commands while the text is well-formed XML (checked a moment after typing).
+    void updateAvailability();
 
     QPlainTextEdit *m_editor;
     QWidget *m_parent;
     Hooks m_hooks;
     QList<QAction *> m_elementActions;
+    QMenu *m_newMenu = nullptr;
+    QTimer *m_availability = nullptr;
+    QString m_unavailable;
     QAction *m_undo = nullptr, *m_redo = nullptr;
     // Each named step: the text's hash before and after it, so that the Undo and Redo actions
     // can tell which step the editor's next undo or redo is.
