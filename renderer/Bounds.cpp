@@ -30,6 +30,8 @@ Eigen::AlignedBox3d sceneBounds(const scene::Scene &scene, const RenderStyle &st
     Eigen::AlignedBox3d box;
     if (style.showBodies)
         for (const scene::Body &body : scene.bodies) {
+            if (style.isHidden(ElementKind::Body, body.id))
+                continue;
             if (body.mesh && style.showMeshes && !body.mesh->vertices.empty()) {
                 const double sphere = body.vertexSphereRadius > 0 ? body.vertexSphereRadius : 0;
                 for (const Eigen::Vector3f &v : body.mesh->vertices)
@@ -40,6 +42,8 @@ Eigen::AlignedBox3d sceneBounds(const scene::Scene &scene, const RenderStyle &st
         }
     if (style.showGeoms)
         for (const scene::Geom &geom : scene.geoms) {
+            if (style.isHidden(ElementKind::Geom, geom.id))
+                continue;
             switch (geom.shape) {
             case scene::GeomShape::Sphere:
                 extendBySphere(box, geom.pose.position, geom.radius);

@@ -12,8 +12,9 @@ namespace gaitsym::render {
 
 // The axis-aligned box holding every body as the style draws it (each mesh vertex moved by its
 // body's pose, or the corners of the placeholder box when a body has no mesh or meshes are
-// hidden) and every geom (spheres, capsules with their caps, boxes' corners). Hidden bodies or
-// geoms are left out; an empty box when nothing is drawn.
+// hidden) and every geom (spheres, capsules with their caps, boxes' corners). Bodies or geoms
+// the style hides (its show flags, its hidden elements) are left out; an empty box when nothing
+// is drawn.
 Eigen::AlignedBox3d sceneBounds(const scene::Scene &scene, const RenderStyle &style);
 
 // The share of the picture's height (or width) a framed box spans where it is tightest: a

@@ -1,6 +1,7 @@
 // Picking: the ray through a point of the camera's picture, and the nearest body surface it
-// meets (each body's mesh as drawn, or its placeholder box). The desktop viewport's 3D cursor
-// is put where Shift + click picks.
+// meets (each body's mesh as drawn, or its placeholder box), or the nearest body, geom, muscle
+// or marker. The desktop viewport's 3D cursor is put where Shift + click picks a body; a plain
+// click selects the element it picks.
 #pragma once
 
 #include "Camera.h"
@@ -36,6 +37,21 @@ std::optional<double> intersectMesh(const Ray &ray, const scene::Mesh &mesh);
 // face the ray leaves by.
 std::optional<double> intersectBox(const Ray &ray, const Eigen::Vector3d &size);
 
+// A sphere; from inside, where the ray leaves it.
+std::optional<double> intersectSphere(const Ray &ray, const Eigen::Vector3d &centre,
+                                      double radius);
+// The capsule of this radius around segment [a, b] (a cylinder with hemispherical caps), met
+// from outside.
+std::optional<double> intersectCapsule(const Ray &ray, const Eigen::Vector3d &a,
+                                       const Eigen::Vector3d &b, double radius);
+
+// Where the ray (0 ≤ t ≤ length) passes nearest segment [a, b] (a + s (b − a), 0 ≤ s ≤ 1),
+// and how far apart the two points are.
+struct Approach {
+    double t = 0, s = 0, gap = 0;
+};
+Approach closestApproach(const Ray &ray, const Eigen::Vector3d &a, const Eigen::Vector3d &b);
+
 struct Pick {
     size_t bodyIndex = 0; // in scene.bodies
     std::string bodyId;
@@ -44,9 +60,26 @@ struct Pick {
     double distance = 0;                             // along the ray
 };
 
-// The nearest body the ray meets, as the style draws them: nothing when bodies are hidden; the
+// The nearest body the ray meets, as the style draws them: nothing when bodies are hidden (and
+// never one of the style's hidden elements); the
 // placeholder box when a body has no mesh or meshes are hidden (a body drawn as vertex spheres
 // is picked on its mesh's triangles).
 std::optional<Pick> pickBody(const scene::Scene &scene, const Ray &ray, const RenderStyle &style);
+
+struct ElementPick {
+    ElementKey element;
+    // The point hit: on the surface of a body or geom; for a muscle or a marker, the ray's
+    // point nearest it.
+    Eigen::Vector3d world = Eigen::Vector3d::Zero();
+    double distance = 0; // along the ray
+};
+
+// The nearest body (as pickBody), geom (its sphere, capsule or box), muscle (its path's
+// segments) or marker (reporters, MARKERs, data targets' points) the ray meets, as the style
+// draws them: its show flags and hidden elements are respected. Muscles and markers are thin:
+// one is met where the ray passes within its drawn radius plus `slackPerMetre` × the distance
+// along the ray (a few pixels' worth, for a click), at the ray's point nearest it.
+std::optional<ElementPick> pickElement(const scene::Scene &scene, const Ray &ray,
+                                       const RenderStyle &style, double slackPerMetre = 0);
 
 } // namespace gaitsym::render

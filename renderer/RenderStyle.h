@@ -7,8 +7,15 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <compare>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
+
+namespace gaitsym::scene {
+enum class MarkerKind; // scene/Scene.h
+}
 
 namespace gaitsym::render {
 
@@ -44,6 +51,20 @@ std::vector<Light> keyAndFillLights();
 // GaitSym 2014's four coloured lights (behaviour notes 5.4).
 std::vector<Light> gaitsym2014Lights();
 
+// One element of a Scene: the list it is drawn from and its ID (IDs are unique within a kind,
+// not across kinds). Reporters, markers and data targets all sit in Scene::markers and are told
+// apart by their MarkerKind.
+enum class ElementKind { Body, Geom, Muscle, Joint, Reporter, DataTarget, Marker };
+
+struct ElementKey {
+    ElementKind kind = ElementKind::Body;
+    std::string id;
+    auto operator<=>(const ElementKey &) const = default;
+};
+
+// The kind of element a Scene marker is drawn for.
+ElementKind elementKind(scene::MarkerKind kind);
+
 struct RenderStyle {
     Colour background = Colour::rgb(255, 255, 255); // behind everything when there is no sky
     Colour environment = Colour::rgb(0, 255, 255);
@@ -59,6 +80,7 @@ struct RenderStyle {
     Colour floor = Colour::rgb(205, 205, 200);
     Colour floorGrid = Colour::rgb(120, 120, 120);
     Colour cursor = Colour::rgb(255, 255, 255);
+    Colour selection = Colour::rgb(255, 140, 0); // the selected element, in place of its own
     Colour skyZenith = Colour::rgb(96, 140, 196);
     Colour skyHorizon = Colour::rgb(222, 230, 238);
 
@@ -103,6 +125,19 @@ struct RenderStyle {
     int samples = 4; // multisampling, offscreen
     // The desktop viewport's 3D cursor, a sphere of cursorRadius: drawn when set.
     std::optional<Eigen::Vector3d> cursorPosition;
+    // The desktop viewport's selected element, drawn in the selection colour (muscles, joint
+    // axes and markers twice as thick), and the elements it does not draw (nor pick).
+    std::optional<ElementKey> selected;
+    std::set<ElementKey> hidden;
+
+    bool isSelected(ElementKind kind, const std::string &id) const
+    {
+        return selected && selected->kind == kind && selected->id == id;
+    }
+    bool isHidden(ElementKind kind, const std::string &id) const
+    {
+        return !hidden.empty() && hidden.count({kind, id}) > 0;
+    }
 
     // GaitSym 2014's look: flat shading, its four lights and material, its colours (green
     // bodies, opaque magenta wrap cylinders), no shadows, no sky, no fading.

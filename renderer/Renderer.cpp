@@ -18,6 +18,33 @@ Colour activationColour(double activation, float alpha)
     return {float(1 - a), float(g), float(a), alpha};
 }
 
+ElementKind elementKind(scene::MarkerKind kind)
+{
+    switch (kind) {
+    case scene::MarkerKind::Reporter:
+        return ElementKind::Reporter;
+    case scene::MarkerKind::DataTarget:
+    case scene::MarkerKind::DataTargetCurrent:
+        return ElementKind::DataTarget;
+    case scene::MarkerKind::Marker:
+        break;
+    }
+    return ElementKind::Marker;
+}
+
+namespace {
+
+// The selected element's colour: the selection colour, as translucent as the element at most
+// (a translucent geom stays see-through, but never fainter than half).
+Colour selectedColour(const RenderStyle &style, Colour own)
+{
+    Colour c = style.selection;
+    c.a = std::max(std::min(c.a, own.a), std::min(c.a, 0.5f));
+    return c;
+}
+
+} // namespace
+
 std::vector<Light> keyAndFillLights()
 {
     return {{{-0.6, -1, 1.6},
@@ -419,19 +446,23 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
 
     if (style.showBodies)
         for (const auto &body : scene.bodies) {
+            if (style.isHidden(ElementKind::Body, body.id))
+                continue;
             const Eigen::Matrix4f pose = poseMatrix(body.pose);
+            const Colour colour = style.isSelected(ElementKind::Body, body.id)
+                                      ? selectedColour(style, style.body)
+                                      : style.body;
             if (body.mesh && style.showMeshes && body.vertexSphereRadius > 0) {
                 for (const auto &v : body.mesh->vertices)
                     addSphere(body.pose.toWorld(v.cast<double>()), body.vertexSphereRadius,
-                              style.body);
+                              colour);
             } else if (body.mesh && style.showMeshes) {
                 const MeshEntry &entry = meshFor(body.mesh, style.creaseAngleDegrees);
-                m_items.push_back(
-                    {&entry.gpu, pose, style.body, 0, body.twoSided, style.wireframe});
+                m_items.push_back({&entry.gpu, pose, colour, 0, body.twoSided, style.wireframe});
                 if (entry.outline.vao)
                     m_items.back().outline = &entry.outline;
             } else {
-                m_items.push_back({&m_box, pose * scaleMatrix(body.placeholderSize), style.body, 0,
+                m_items.push_back({&m_box, pose * scaleMatrix(body.placeholderSize), colour, 0,
                                    false, style.wireframe});
             }
             if (style.showBodyAxes) {
@@ -444,33 +475,43 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
 
     if (style.showGeoms)
         for (const auto &geom : scene.geoms) {
+            if (style.isHidden(ElementKind::Geom, geom.id))
+                continue;
+            const Colour colour = style.isSelected(ElementKind::Geom, geom.id)
+                                      ? selectedColour(style, style.geom)
+                                      : style.geom;
             switch (geom.shape) {
             case scene::GeomShape::Sphere:
-                addSphere(geom.pose.position, geom.radius, style.geom);
+                addSphere(geom.pose.position, geom.radius, colour);
                 break;
             case scene::GeomShape::Capsule: {
                 const Eigen::Vector3d axis = geom.pose.orientation * Eigen::Vector3d::UnitZ();
-                addCentredCylinder(geom.pose, geom.radius, geom.length, style.geom);
-                addSphere(geom.pose.position + 0.5 * geom.length * axis, geom.radius, style.geom);
-                addSphere(geom.pose.position - 0.5 * geom.length * axis, geom.radius, style.geom);
+                addCentredCylinder(geom.pose, geom.radius, geom.length, colour);
+                addSphere(geom.pose.position + 0.5 * geom.length * axis, geom.radius, colour);
+                addSphere(geom.pose.position - 0.5 * geom.length * axis, geom.radius, colour);
                 break;
             }
             case scene::GeomShape::Box:
-                m_items.push_back(
-                    {&m_box, poseMatrix(geom.pose) * scaleMatrix(geom.size), style.geom});
+                m_items.push_back({&m_box, poseMatrix(geom.pose) * scaleMatrix(geom.size), colour});
                 break;
             }
         }
 
     if (style.showMuscles)
         for (const auto &muscle : scene.muscles) {
-            const Colour colour = style.activationColours
-                                      ? activationColour(muscle.activation, style.strap.a)
-                                      : style.strap;
+            if (style.isHidden(ElementKind::Muscle, muscle.id))
+                continue;
+            const bool selected = style.isSelected(ElementKind::Muscle, muscle.id);
+            Colour colour = style.activationColours
+                                ? activationColour(muscle.activation, style.strap.a)
+                                : style.strap;
+            if (selected)
+                colour = selectedColour(style, colour);
+            const double radius = selected ? 2 * style.strapRadius : style.strapRadius;
             for (size_t i = 0; i + 1 < muscle.path.size(); ++i) {
-                addCylinder(muscle.path[i], muscle.path[i + 1], style.strapRadius, colour);
+                addCylinder(muscle.path[i], muscle.path[i + 1], radius, colour);
                 if (i > 0)
-                    addSphere(muscle.path[i], style.strapRadius, colour);
+                    addSphere(muscle.path[i], radius, colour);
             }
             if (style.showWrapCylinders)
                 for (const auto &c : muscle.cylinders)
@@ -484,23 +525,28 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
 
     if (style.showJoints)
         for (const auto &joint : scene.joints) {
+            if (style.isHidden(ElementKind::Joint, joint.id))
+                continue;
+            const bool selected = style.isSelected(ElementKind::Joint, joint.id);
+            const Colour colour = selected ? selectedColour(style, style.joint) : style.joint;
             const double size = style.jointAxisSize;
+            const double thickness = selected ? size / 5 : size / 10;
             switch (joint.shape) {
             case scene::JointShape::Hinge:
                 addCylinder(joint.anchor - size * joint.axis1, joint.anchor + size * joint.axis1,
-                            size / 10, style.joint);
+                            thickness, colour);
                 break;
             case scene::JointShape::Ball:
-                addSphere(joint.anchor, size / 10, style.joint);
+                addSphere(joint.anchor, thickness, colour);
                 break;
             case scene::JointShape::Universal:
                 addCylinder(joint.anchor - size * joint.axis1, joint.anchor + size * joint.axis1,
-                            size / 10, style.joint);
+                            thickness, colour);
                 addCylinder(joint.anchor - size * joint.axis2, joint.anchor + size * joint.axis2,
-                            size / 10, style.joint);
+                            thickness, colour);
                 break;
             case scene::JointShape::Slider:
-                addCylinder(joint.end1, joint.end2, size / 10, style.joint);
+                addCylinder(joint.end1, joint.end2, thickness, colour);
                 break;
             case scene::JointShape::None:
                 break;
@@ -518,16 +564,24 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
 
     if (style.showReporters)
         for (const auto &marker : scene.markers) {
+            const ElementKind kind = elementKind(marker.kind);
+            if (style.isHidden(kind, marker.id))
+                continue;
+            const bool selected = style.isSelected(kind, marker.id);
+            const double scale = selected ? 2 : 1;
+            auto colour = [&](Colour own) { return selected ? selectedColour(style, own) : own; };
             switch (marker.kind) {
             case scene::MarkerKind::Reporter:
             case scene::MarkerKind::Marker:
-                addSphere(marker.position, style.reporterRadius, style.reporter);
+                addSphere(marker.position, scale * style.reporterRadius, colour(style.reporter));
                 break;
             case scene::MarkerKind::DataTarget:
-                addSphere(marker.position, style.dataTargetRadius, style.dataTarget);
+                addSphere(marker.position, scale * style.dataTargetRadius,
+                          colour(style.dataTarget));
                 break;
             case scene::MarkerKind::DataTargetCurrent:
-                addSphere(marker.position, style.dataTargetRadius, style.dataTarget);
+                addSphere(marker.position, scale * style.dataTargetRadius,
+                          colour(style.dataTarget));
                 addAxes({marker.position, Eigen::Quaterniond::Identity()},
                         10 * style.dataTargetRadius);
                 break;

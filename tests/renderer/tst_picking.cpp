@@ -1,8 +1,18 @@
 // Picking tests: the ray through a pixel, Möller–Trumbore against triangles worked by hand, and
-// the nearest body of a scene in its own frame, on its mesh or its placeholder box.
+// the nearest body of a scene in its own frame, on its mesh or its placeholder box; spheres,
+// capsules and a ray's closest approach to a segment by hand, and the nearest element (body,
+// geom, muscle, marker) of a scene as the style draws it.
 #include "Picking.h"
 
 #include <QTest>
+
+namespace gaitsym::render {
+// Test output of element keys.
+inline char *toString(const ElementKey &key)
+{
+    return QTest::toString(QString("%1 %2").arg(int(key.kind)).arg(QString::fromStdString(key.id)));
+}
+} // namespace gaitsym::render
 
 #include <cmath>
 #include <numbers>
@@ -124,6 +134,176 @@ private slots:
         QVERIFY(std::abs(pick->world.y() - 4.5) < 1e-12);
         QVERIFY(!pickBody(s, ray({1, 0, 10}, {0, 1, 0}), style));
         style.showBodies = false;
+        QVERIFY(!pickBody(s, r, style));
+    }
+
+    // A unit sphere at the origin from (−3, 0.6, 0) along +X: met at x = −0.8, t = 2.2; from
+    // inside, where it leaves. A capsule of radius 0.5 around (0, 0, 0)–(0, 0, 2): its side at
+    // x = −0.5, its top cap at z = 2.5, and the rim of a cap at z = 2.3 where x² = 0.25 − 0.09.
+    void sphereAndCapsuleAreMetWhereWorkedByHand()
+    {
+        const Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        auto t = intersectSphere(ray({-3, 0.6, 0}, {1, 0, 0}), centre, 1);
+        QVERIFY(t && std::abs(*t - 2.2) < 1e-12);
+        t = intersectSphere(ray({0, 0, 0}, {0, 1, 0}), centre, 1);
+        QVERIFY(t && std::abs(*t - 1) < 1e-12);
+        QVERIFY(!intersectSphere(ray({-3, 1.01, 0}, {1, 0, 0}), centre, 1));
+        QVERIFY(!intersectSphere(ray({3, 0, 0}, {1, 0, 0}), centre, 1)); // behind
+        const Eigen::Vector3d a(0, 0, 0), b(0, 0, 2);
+        t = intersectCapsule(ray({-2, 0, 1}, {1, 0, 0}), a, b, 0.5);
+        QVERIFY(t && std::abs(*t - 1.5) < 1e-12);
+        t = intersectCapsule(ray({0, 0, 5}, {0, 0, -1}), a, b, 0.5);
+        QVERIFY(t && std::abs(*t - 2.5) < 1e-12);
+        t = intersectCapsule(ray({-2, 0, 2.3}, {1, 0, 0}), a, b, 0.5);
+        QVERIFY(t && std::abs(*t - 1.6) < 1e-12);
+        QVERIFY(!intersectCapsule(ray({-2, 0, 2.6}, {1, 0, 0}), a, b, 0.5));
+        QVERIFY(!intersectCapsule(ray({-2, 0.6, 1}, {1, 0, 0}), a, b, 0.5));
+    }
+
+    // The ray from the origin along +X against segments: one across it at x = 2, one behind it
+    // (the ray's start is nearest), one parallel to it, one beyond the ray's length.
+    void closestApproachOfARayAndASegment()
+    {
+        const Ray r = ray({0, 0, 0}, {1, 0, 0});
+        Approach a = closestApproach(r, {2, 1, -1}, {2, 1, 1});
+        QVERIFY(std::abs(a.t - 2) < 1e-12 && std::abs(a.s - 0.5) < 1e-12);
+        QVERIFY(std::abs(a.gap - 1) < 1e-12);
+        a = closestApproach(r, {-3, 2, 0}, {-1, 2, 0});
+        QCOMPARE(a.t, 0.0);
+        QCOMPARE(a.s, 1.0);
+        QVERIFY(std::abs(a.gap - std::sqrt(5.0)) < 1e-12);
+        a = closestApproach(r, {1, 1, 0}, {3, 1, 0});
+        QVERIFY(std::abs(a.gap - 1) < 1e-12);
+        Ray shortRay = r;
+        shortRay.length = 1;
+        a = closestApproach(shortRay, {4, 0, -1}, {4, 0, 1});
+        QCOMPARE(a.t, 1.0);
+        QVERIFY(std::abs(a.gap - 3) < 1e-12);
+        // A segment that is a point.
+        a = closestApproach(r, {2, 0, 0.3}, {2, 0, 0.3});
+        QVERIFY(std::abs(a.t - 2) < 1e-12 && std::abs(a.gap - 0.3) < 1e-12);
+    }
+
+    // Rays along +X at height 0.5 from x = −5. Muscle Near runs up x = 0 at y = 0.004, inside
+    // its 5 mm radius; Far runs up x = 1 on the ray. The ray 12 mm to the side misses Near (8 mm
+    // away) until the slack (1 mm per metre, 5 mm at Near) takes it in.
+    void pickElementFindsTheNearestMuscle()
+    {
+        scene::Scene s;
+        scene::Muscle nearMuscle, farMuscle;
+        nearMuscle.id = "Near";
+        nearMuscle.path = {{0, 0.004, 0}, {0, 0.004, 1}, {0.5, 0.004, 1.5}};
+        farMuscle.id = "Far";
+        farMuscle.path = {{1, 0, 0}, {1, 0, 1}};
+        s.muscles = {farMuscle, nearMuscle};
+        RenderStyle style;
+        QCOMPARE(style.strapRadius, 0.005);
+        const Ray r = ray({-5, 0, 0.5}, {1, 0, 0});
+        auto pick = pickElement(s, r, style);
+        QVERIFY(pick);
+        QCOMPARE(pick->element, (ElementKey{ElementKind::Muscle, "Near"}));
+        QVERIFY(std::abs(pick->distance - 5) < 1e-12);
+        QVERIFY((pick->world - Eigen::Vector3d(0, 0, 0.5)).norm() < 1e-12);
+        style.hidden.insert({ElementKind::Muscle, "Near"});
+        pick = pickElement(s, r, style);
+        QVERIFY(pick && pick->element.id == "Far" && std::abs(pick->distance - 6) < 1e-12);
+        style.hidden.clear();
+        const Ray aside = ray({-5, 0.012, 0.5}, {1, 0, 0});
+        QVERIFY(!pickElement(s, aside, style));
+        pick = pickElement(s, aside, style, 0.001);
+        QVERIFY(pick && pick->element.id == "Near");
+        style.showMuscles = false;
+        QVERIFY(!pickElement(s, r, style));
+    }
+
+    // Geoms on the ray along +X at height 0.5: capsule Rod (radius 0.05) along Y from y = 0.1 to
+    // 0.5 at x = 1, sphere Ball (radius 0.1) at x = 2, box Brick (0.2 wide, turned 45° about Z)
+    // at x = 3. The ray at y = 0 passes 0.1 from Rod's end and meets Ball at x = 1.9; at y = 0.2
+    // it meets Rod's side at x = 0.95. Ball hidden, Brick's edge at x = 3 − 0.1√2.
+    void pickElementFindsTheNearestGeom()
+    {
+        scene::Scene s;
+        scene::Geom rod, ball, brick;
+        rod.id = "Rod";
+        rod.shape = scene::GeomShape::Capsule;
+        rod.pose.position = {1, 0.3, 0.5};
+        rod.pose.orientation = Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitX());
+        rod.radius = 0.05;
+        rod.length = 0.4;
+        ball.id = "Ball";
+        ball.pose.position = {2, 0, 0.5};
+        ball.radius = 0.1;
+        brick.id = "Brick";
+        brick.shape = scene::GeomShape::Box;
+        brick.pose.position = {3, 0, 0.5};
+        brick.pose.orientation = Eigen::AngleAxisd(std::numbers::pi / 4, Eigen::Vector3d::UnitZ());
+        brick.size = {0.2, 0.2, 0.2};
+        s.geoms = {brick, ball, rod};
+        RenderStyle style;
+        const Ray r = ray({-5, 0, 0.5}, {1, 0, 0});
+        auto pick = pickElement(s, r, style);
+        QVERIFY(pick);
+        QCOMPARE(pick->element, (ElementKey{ElementKind::Geom, "Ball"}));
+        QVERIFY(std::abs(pick->distance - 6.9) < 1e-12);
+        pick = pickElement(s, ray({-5, 0.2, 0.5}, {1, 0, 0}), style);
+        QVERIFY(pick && pick->element.id == "Rod" && std::abs(pick->distance - 5.95) < 1e-12);
+        style.hidden.insert({ElementKind::Geom, "Ball"});
+        pick = pickElement(s, r, style);
+        QVERIFY(pick && pick->element.id == "Brick");
+        QVERIFY(std::abs(pick->distance - (8 - 0.1 * std::sqrt(2.0))) < 1e-12);
+        style.showGeoms = false;
+        QVERIFY(!pickElement(s, r, style));
+    }
+
+    // Markers on the ray along +X at height 0.5: reporter Tip at x = 0, MARKER Tip (the same ID,
+    // another kind) at x = 1, 3 mm aside, a data target's point at x = 2, and a body's box whose
+    // face is at x = 2.75. Each hidden in turn gives the next; a marker inside the box is behind
+    // its face.
+    void pickElementFindsMarkersByKind()
+    {
+        scene::Scene s;
+        scene::Marker reporter, marker, target, inside;
+        reporter.id = "Tip";
+        reporter.kind = scene::MarkerKind::Reporter;
+        reporter.position = {0, 0, 0.5};
+        marker.id = "Tip";
+        marker.kind = scene::MarkerKind::Marker;
+        marker.position = {1, 0.003, 0.5};
+        target.id = "Path";
+        target.kind = scene::MarkerKind::DataTargetCurrent;
+        target.position = {2, 0, 0.5};
+        inside.id = "Inside";
+        inside.kind = scene::MarkerKind::Marker;
+        inside.position = {3, 0, 0.5};
+        s.markers = {inside, target, marker, reporter};
+        scene::Body box;
+        box.id = "Pelvis";
+        box.pose.position = {3, 0, 0.5};
+        box.placeholderSize = {0.5, 0.5, 0.5};
+        s.bodies = {box};
+        RenderStyle style;
+        const Ray r = ray({-5, 0, 0.5}, {1, 0, 0});
+        const std::pair<ElementKey, double> expected[] = {
+            {{ElementKind::Reporter, "Tip"}, 5},
+            {{ElementKind::Marker, "Tip"}, 6},
+            {{ElementKind::DataTarget, "Path"}, 7},
+            {{ElementKind::Body, "Pelvis"}, 7.75}};
+        for (const auto &[key, distance] : expected) {
+            const auto pick = pickElement(s, r, style);
+            QVERIFY(pick);
+            QCOMPARE(pick->element, key);
+            QVERIFY(std::abs(pick->distance - distance) < 1e-12);
+            style.hidden.insert(key);
+        }
+        // Everything before it hidden, the box hidden too: the marker inside it.
+        auto pick = pickElement(s, r, style);
+        QVERIFY(pick && pick->element == (ElementKey{ElementKind::Marker, "Inside"}));
+        style.showReporters = false;
+        QVERIFY(!pickElement(s, r, style));
+        // Shift + click's body pick leaves hidden bodies alone too.
+        style.hidden.erase({ElementKind::Body, "Pelvis"});
+        QVERIFY(pickBody(s, r, style));
+        style.hidden.insert({ElementKind::Body, "Pelvis"});
         QVERIFY(!pickBody(s, r, style));
     }
 

@@ -462,6 +462,58 @@ private slots:
                          camera.project(*style.cursorPosition, kWidth, kHeight).x()) <= 1);
     }
 
+    // Two placeholder boxes side by side, A and B. The selected one is drawn in the selection
+    // colour and the other as before; a selection that names no drawn element (another kind, or
+    // no ID of the scene) changes nothing; a hidden element is not drawn and the rest are.
+    void selectedElementIsTintedAndHiddenOnesAreNotDrawn()
+    {
+        scene::Scene s;
+        scene::Body a;
+        a.id = "A";
+        a.pose.position = {-0.3, 0, 0};
+        a.placeholderSize = {0.2, 0.2, 0.2};
+        scene::Body b = a;
+        b.id = "B";
+        b.pose.position = {0.3, 0, 0};
+        s.bodies = {a, b};
+        RenderStyle style = bareStyle();
+        const Camera camera = sideCamera(3, 30);
+        const QImage plain = draw(s, camera, style);
+        QVERIFY(!plain.isNull());
+        const Eigen::Vector2d atA = camera.project(a.pose.position, kWidth, kHeight);
+        const Eigen::Vector2d atB = camera.project(b.pose.position, kWidth, kHeight);
+        QVERIFY(std::abs(atA.x() - atB.x()) > 50);
+        auto pixel = [](const QImage &image, const Eigen::Vector2d &at) {
+            return image.pixel(int(at.x()), int(at.y()));
+        };
+        QVERIFY(covered(plain, int(atA.x()), int(atA.y())));
+        QVERIFY(covered(plain, int(atB.x()), int(atB.y())));
+        for (const ElementKey &none :
+             {ElementKey{ElementKind::Geom, "A"}, ElementKey{ElementKind::Body, "C"}}) {
+            style.selected = none;
+            QCOMPARE(test::differingPixels(plain, draw(s, camera, style)), 0LL);
+        }
+
+        // The selection colour (orange) in the dim lights: more red than blue, where A was green.
+        style.selected = ElementKey{ElementKind::Body, "A"};
+        const QImage selected = draw(s, camera, style);
+        const QRgb before = pixel(plain, atA), after = pixel(selected, atA);
+        QVERIFY2(qRed(after) > qBlue(after) + 40 && qRed(after) > qRed(before) + 40,
+                 qPrintable(QString("before %1, after %2").arg(before, 0, 16).arg(after, 0, 16)));
+        QCOMPARE(pixel(selected, atB), pixel(plain, atB));
+
+        style.selected.reset();
+        style.hidden = {{ElementKind::Body, "A"}};
+        const QImage hidden = draw(s, camera, style);
+        QVERIFY(!covered(hidden, int(atA.x()), int(atA.y())));
+        QCOMPARE(pixel(hidden, atB), pixel(plain, atB));
+        // As if A were not in the scene at all.
+        scene::Scene onlyB;
+        onlyB.bodies = {b};
+        style.hidden.clear();
+        QCOMPARE(test::differingPixels(hidden, draw(onlyB, camera, style)), 0LL);
+    }
+
     // A mesh body's bounding box projects where the camera matrix says.
     void meshBoundingBox()
     {
