@@ -227,8 +227,8 @@ std::optional<ElementPick> pickElement(const scene::Scene &scene, const Ray &ray
                 const Eigen::Vector3d half =
                     0.5 * geom.length * (geom.pose.orientation * Eigen::Vector3d::UnitZ());
                 consider(ElementKind::Geom, geom.id,
-                         intersectCapsule(ray, geom.pose.position - half,
-                                          geom.pose.position + half, geom.radius));
+                         intersectCapsule(ray, geom.pose.position - half, geom.pose.position + half,
+                                          geom.radius));
                 break;
             }
             case scene::GeomShape::Box: {
@@ -254,8 +254,8 @@ std::optional<ElementPick> pickElement(const scene::Scene &scene, const Ray &ray
             const ElementKind kind = elementKind(marker.kind);
             if (style.isHidden(kind, marker.id))
                 continue;
-            const double radius = kind == ElementKind::DataTarget ? style.dataTargetRadius
-                                                                  : style.reporterRadius;
+            const double radius =
+                kind == ElementKind::DataTarget ? style.dataTargetRadius : style.reporterRadius;
             consider(kind, marker.id, near(marker.position, marker.position, radius));
         }
     return nearest;

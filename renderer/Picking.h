@@ -38,8 +38,7 @@ std::optional<double> intersectMesh(const Ray &ray, const scene::Mesh &mesh);
 std::optional<double> intersectBox(const Ray &ray, const Eigen::Vector3d &size);
 
 // A sphere; from inside, where the ray leaves it.
-std::optional<double> intersectSphere(const Ray &ray, const Eigen::Vector3d &centre,
-                                      double radius);
+std::optional<double> intersectSphere(const Ray &ray, const Eigen::Vector3d &centre, double radius);
 // The capsule of this radius around segment [a, b] (a cylinder with hemispherical caps), met
 // from outside.
 std::optional<double> intersectCapsule(const Ray &ray, const Eigen::Vector3d &a,

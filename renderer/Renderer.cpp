@@ -454,8 +454,7 @@ void Renderer::collect(const scene::Scene &scene, const Camera &camera, const Re
                                       : style.body;
             if (body.mesh && style.showMeshes && body.vertexSphereRadius > 0) {
                 for (const auto &v : body.mesh->vertices)
-                    addSphere(body.pose.toWorld(v.cast<double>()), body.vertexSphereRadius,
-                              colour);
+                    addSphere(body.pose.toWorld(v.cast<double>()), body.vertexSphereRadius, colour);
             } else if (body.mesh && style.showMeshes) {
                 const MeshEntry &entry = meshFor(body.mesh, style.creaseAngleDegrees);
                 m_items.push_back({&entry.gpu, pose, colour, 0, body.twoSided, style.wireframe});

@@ -1,6 +1,7 @@
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
     EditorPanel.cpp
+    editing/ElementTree.cpp
     editing/ModelTextEdits.cpp
     MainWindow.cpp
     ModelDocument.cpp

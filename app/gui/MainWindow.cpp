@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "editing/ElementTree.h"
 #include "editing/ModelTextEdits.h"
 
 #include "config/Corrections.h"
@@ -40,6 +41,7 @@
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QToolBar>
+#include <QTreeWidget>
 #include <QVBoxLayout>
 
 namespace gaitsym::gui {
@@ -101,6 +103,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(&m_fpsTimer, &QTimer::timeout, this, &MainWindow::updateFps);
 
     buildDocks();
+    buildElementDock();
     m_document = new ModelDocument(m_editor, this);
     connect(m_document, &ModelDocument::pathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &ModelDocument::fileChanged, this, &MainWindow::fileChangedOnDisk);
@@ -185,6 +188,109 @@ void MainWindow::buildDocks()
     connect(m_editorPanel, &EditorPanel::saveAsClicked, this, &MainWindow::saveEditorAs);
     connect(m_editorPanel, &EditorPanel::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 3000); });
+}
+
+void MainWindow::buildElementDock()
+{
+    auto *dock = new QDockWidget("Elements", this);
+    dock->setObjectName("ElementsDock");
+    m_elementTree = new ElementTree(m_editor, dock);
+    dock->setWidget(m_elementTree);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    resizeDocks({dock}, {240}, Qt::Horizontal);
+    // The tree's selection is the viewport's, and a click in the viewport selects in the tree.
+    connect(m_elementTree, &ElementTree::selectionChanged, this, [this] {
+        selectionToViewport();
+        updateModelActions();
+    });
+    connect(m_viewport, &Viewport::elementClicked, this, [this](const render::ElementKey &key) {
+        const QString kind = elementName(key.kind), id = QString::fromStdString(key.id);
+        if (!m_elementTree->selectElement(kind, id))
+            statusBar()->showMessage(
+                QString("%1 %2 is not in the editor's text as it is now").arg(kind, id), 5000);
+    });
+    // Its context menu is the Model menu, the same actions.
+    QTreeWidget *tree = m_elementTree->tree();
+    tree->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(tree, &QWidget::customContextMenuRequested, this, [this, tree](const QPoint &at) {
+        if (QTreeWidgetItem *item = tree->itemAt(at))
+            tree->setCurrentItem(item);
+        m_modelMenu->exec(tree->viewport()->mapToGlobal(at));
+    });
+    // A load changes which elements can write dump files.
+    connect(this, &MainWindow::modelLoaded, this, &MainWindow::updateModelActions);
+}
+
+void MainWindow::selectionToViewport()
+{
+    const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+    const auto kind = selected ? drawnKind(selected->kind) : std::nullopt;
+    std::optional<render::ElementKey> key;
+    if (kind)
+        key = render::ElementKey{*kind, selected->id.toStdString()};
+    if (key != m_viewport->style().selected) {
+        m_viewport->style().selected = key;
+        m_viewport->update();
+    }
+}
+
+void MainWindow::buildModelMenu()
+{
+    m_modelMenu = menuBar()->addMenu("&Model");
+    // Show or hide the selected element in the viewport: a view setting, not an edit.
+    m_visibleAction = m_modelMenu->addAction("&Visible");
+    m_visibleAction->setCheckable(true);
+    m_visibleAction->setToolTip("Show the selected element in the view, or hide it");
+    connect(m_visibleAction, &QAction::triggered, this, [this](bool on) {
+        const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+        const auto kind = selected ? drawnKind(selected->kind) : std::nullopt;
+        if (!kind)
+            return;
+        const render::ElementKey key{*kind, selected->id.toStdString()};
+        if (on)
+            m_viewport->style().hidden.erase(key);
+        else
+            m_viewport->style().hidden.insert(key);
+        m_viewport->update();
+    });
+    // The selected element in or out of the dump files' selection (Output Selection…'s list).
+    m_dumpAction = m_modelMenu->addAction("Write a &Dump File");
+    m_dumpAction->setCheckable(true);
+    connect(m_dumpAction, &QAction::triggered, this, [this](bool on) {
+        const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+        if (!selected || !m_info.dumpable.contains(selected->id))
+            return;
+        QStringList ids = m_dumpIds;
+        ids.removeAll(selected->id);
+        if (on)
+            ids.push_back(selected->id);
+        setDumps(ids, m_dumpFolder);
+        statusBar()->showMessage(
+            (on ? "Writing a dump file for " : "No dump file for ") + selected->id, 5000);
+    });
+    m_modelMenu->addSeparator();
+    updateModelActions();
+}
+
+void MainWindow::updateModelActions()
+{
+    if (!m_modelMenu || !m_elementTree)
+        return;
+    const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+    const auto kind = selected ? drawnKind(selected->kind) : std::nullopt;
+    m_visibleAction->setEnabled(kind.has_value());
+    m_visibleAction->setChecked(kind &&
+                                !m_viewport->style().isHidden(*kind, selected->id.toStdString()));
+    // The kinds whose elements write dump files (-on), once the loaded model has the element.
+    static const QStringList dumpKinds = {"BODY",   "JOINT",    "GEOM",      "MUSCLE",
+                                          "DRIVER", "REPORTER", "DATATARGET"};
+    const bool dumpKind = selected && dumpKinds.contains(selected->kind);
+    const bool loaded = selected && m_info.dumpable.contains(selected->id);
+    m_dumpAction->setEnabled(dumpKind && loaded);
+    m_dumpAction->setChecked(dumpKind && loaded && m_dumpIds.contains(selected->id));
+    m_dumpAction->setToolTip(dumpKind && !loaded
+                                 ? "Apply the text first: the loaded model has no " + selected->id
+                                 : "Write the selected element's dump file while running");
 }
 
 void MainWindow::buildEditMenu()
@@ -291,6 +397,7 @@ void MainWindow::buildMenus()
             &QAction::triggered, this, &QWidget::close);
 
     buildEditMenu();
+    buildModelMenu();
 
     QMenu *sim = menuBar()->addMenu("&Simulation");
     m_runAction = sim->addAction("&Run", QKeySequence("Space"), this, &MainWindow::toggleRun);
@@ -403,6 +510,7 @@ QString MainWindow::shortcutsText() const
     }
     const char *viewKeys[][2] = {
         {"Left drag / right drag / wheel", "orbit / pan / zoom"},
+        {"Click", "select the body, geom, muscle or marker (in the Elements dock)"},
         {"Shift+click", "put the 3D cursor on a body (its coordinates go to the clipboard)"},
         {"X, Y, Z", "move the 3D cursor by +Nudge (with a modifier: −Nudge)"},
         {"S", "snap the 3D cursor to the Nudge grid"}};
@@ -1069,6 +1177,7 @@ void MainWindow::setDumps(const QStringList &ids, const QString &folder)
 {
     m_dumpIds = ids;
     m_dumpFolder = folder;
+    updateModelActions();
     QMetaObject::invokeMethod(m_worker, "setDumps", Qt::QueuedConnection, Q_ARG(QStringList, ids),
                               Q_ARG(QString, folder));
     restartSimulation();

@@ -28,6 +28,7 @@ class QComboBox;
 namespace gaitsym::gui {
 
 class EditorPanel;
+class ElementTree;
 class PlotDock;
 class ViewControl;
 
@@ -89,6 +90,10 @@ public:
     QString shortcutsText() const;
     PlotDock *plotDock() const { return m_plot; }
     ViewControl *viewControl() const { return m_viewControl; }
+    // The Elements dock's tree of the editor's text, and the Model menu of actions on the
+    // element selected there or in the viewport.
+    ElementTree *elementTree() const { return m_elementTree; }
+    QMenu *modelMenu() const { return m_modelMenu; }
 
 public slots:
     void runSimulation();
@@ -204,6 +209,18 @@ private:
     PlotDock *m_plot = nullptr;
     ViewControl *m_viewControl = nullptr;
     QMenu *m_viewMenu = nullptr;
+
+    // The element tree (issue 16): the Elements dock, linked both ways with the viewport's
+    // selection, and the Model menu (after Edit) whose actions act on the selected element.
+    void buildElementDock();
+    void buildModelMenu();
+    // The Model menu's check marks and enabled states for the element selected now.
+    void updateModelActions();
+    void selectionToViewport();
+    ElementTree *m_elementTree = nullptr;
+    QMenu *m_modelMenu = nullptr;
+    QAction *m_visibleAction = nullptr;
+    QAction *m_dumpAction = nullptr;
 };
 
 } // namespace gaitsym::gui

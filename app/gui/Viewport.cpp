@@ -3,6 +3,7 @@
 
 #include "Bounds.h"
 
+#include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -135,6 +136,8 @@ void Viewport::paintGL()
 void Viewport::mousePressEvent(QMouseEvent *event)
 {
     m_lastMouse = event->position().toPoint();
+    m_pressPosition = event->position();
+    m_dragged = false;
     m_picking = event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier);
     if (!m_picking)
         return;
@@ -148,6 +151,9 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
 {
     if (m_picking)
         return;
+    if ((event->position() - m_pressPosition).manhattanLength() >=
+        QApplication::startDragDistance())
+        m_dragged = true;
     const QPoint p = event->position().toPoint();
     const QPoint d = p - m_lastMouse;
     m_lastMouse = p;
@@ -171,6 +177,15 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
     update();
 }
 
+void Viewport::mouseReleaseEvent(QMouseEvent *event)
+{
+    // A click rather than the end of an orbit: the element under the mouse is chosen.
+    if (event->button() != Qt::LeftButton || m_picking || m_dragged)
+        return;
+    if (const auto pick = elementAt(event->position()))
+        emit elementClicked(pick->element);
+}
+
 void Viewport::wheelEvent(QWheelEvent *event)
 {
     const double steps = event->angleDelta().y() / 120.0;
@@ -192,6 +207,21 @@ std::optional<render::Pick> Viewport::pickAt(const QPointF &position) const
     const render::Ray ray = render::pixelRay(drawnCamera(), (position.x() + 0.5) * ratio,
                                              (position.y() + 0.5) * ratio, w, h);
     return render::pickBody(*m_scene, ray, m_style);
+}
+
+std::optional<render::ElementPick> Viewport::elementAt(const QPointF &position) const
+{
+    if (!m_scene)
+        return std::nullopt;
+    const qreal ratio = devicePixelRatioF();
+    const int w = int(std::lround(width() * ratio)), h = int(std::lround(height() * ratio));
+    const render::Camera camera = drawnCamera();
+    const render::Ray ray =
+        render::pixelRay(camera, (position.x() + 0.5) * ratio, (position.y() + 0.5) * ratio, w, h);
+    // kClickPixels at a distance d along the ray span this many metres per metre of d.
+    const double slack = kClickPixels * ratio * 2 *
+                         std::tan(camera.fieldOfViewDegrees * M_PI / 360.0) / std::max(1, h);
+    return render::pickElement(*m_scene, ray, m_style, slack);
 }
 
 void Viewport::placeCursor(const Eigen::Vector3d &world, const QString &bodyId)

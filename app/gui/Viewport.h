@@ -1,7 +1,9 @@
 // Viewport: the OpenGL view of the main window. It draws the latest Scene snapshot with the
 // shared renderer, and turns the mouse into camera moves: left drag orbits, right drag pans,
 // the wheel zooms. Shift + left click puts the 3D cursor on the body under the mouse; X, Y and Z
-// nudge it along the world axes (any modifier: backwards) and S snaps it to the nudge grid.
+// nudge it along the world axes (any modifier: backwards) and S snaps it to the nudge grid. A
+// left click without a drag picks the body, geom, muscle or marker under the mouse (the window
+// selects it).
 #pragma once
 
 #include "Camera.h"
@@ -52,6 +54,10 @@ public:
     void placeCursor(const Eigen::Vector3d &world, const QString &bodyId);
     // What Shift + click at this widget point would pick in the current scene.
     std::optional<render::Pick> pickAt(const QPointF &position) const;
+    // What a plain click at this widget point would pick: muscles and markers within
+    // kClickPixels of the mouse.
+    static constexpr double kClickPixels = 4;
+    std::optional<render::ElementPick> elementAt(const QPointF &position) const;
     // The distance X, Y and Z move the cursor, and its grid for S (GaitSym 2014's Nudge).
     double nudge() const { return m_nudge; }
     void setNudge(double nudge) { m_nudge = nudge; }
@@ -62,12 +68,15 @@ signals:
     void cursorMoved();
     // A Shift + click that met no body.
     void pickMissed();
+    // A left click (no drag, no Shift) on a drawn element.
+    void elementClicked(const gaitsym::render::ElementKey &element);
 
 protected:
     void initializeGL() override;
     void paintGL() override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
 
@@ -85,6 +94,8 @@ private:
     QString m_cursorBody;
     double m_nudge = 0.005;
     bool m_picking = false; // the press was a pick: no orbit until the next press
+    QPointF m_pressPosition; // where the left button went down
+    bool m_dragged = false;  // the mouse moved far enough since then to be a drag
 };
 
 } // namespace gaitsym::gui

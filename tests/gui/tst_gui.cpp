@@ -823,6 +823,7 @@ private slots:
 
 int runWindowTests(int argc, char **argv);  // tst_window.cpp
 int runEditingTests(int argc, char **argv); // tst_editing.cpp
+int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 
 int main(int argc, char **argv)
 {
@@ -836,10 +837,14 @@ int main(int argc, char **argv)
     QApplication::setApplicationName("tst_gui");
     registerMetaTypes();
     installModalWatchdog();
+    // GAITSYM_TEST_CLASS=TestElementTree (say) runs that class alone.
+    const QString only = qEnvironmentVariable("GAITSYM_TEST_CLASS");
+    auto wanted = [&](const char *name) { return only.isEmpty() || only == name; };
     TestGui test;
-    const int gui = QTest::qExec(&test, argc, argv);
-    const int editing = runEditingTests(argc, argv);
-    return runWindowTests(argc, argv) | gui | editing;
+    const int gui = wanted("TestGui") ? QTest::qExec(&test, argc, argv) : 0;
+    const int editing = wanted("TestEditing") ? runEditingTests(argc, argv) : 0;
+    const int elementTree = wanted("TestElementTree") ? runElementTreeTests(argc, argv) : 0;
+    return (wanted("TestWindow") ? runWindowTests(argc, argv) : 0) | gui | editing | elementTree;
 }
 
 #include "tst_gui.moc"

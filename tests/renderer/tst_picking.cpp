@@ -283,11 +283,10 @@ private slots:
         s.bodies = {box};
         RenderStyle style;
         const Ray r = ray({-5, 0, 0.5}, {1, 0, 0});
-        const std::pair<ElementKey, double> expected[] = {
-            {{ElementKind::Reporter, "Tip"}, 5},
-            {{ElementKind::Marker, "Tip"}, 6},
-            {{ElementKind::DataTarget, "Path"}, 7},
-            {{ElementKind::Body, "Pelvis"}, 7.75}};
+        const std::pair<ElementKey, double> expected[] = {{{ElementKind::Reporter, "Tip"}, 5},
+                                                          {{ElementKind::Marker, "Tip"}, 6},
+                                                          {{ElementKind::DataTarget, "Path"}, 7},
+                                                          {{ElementKind::Body, "Pelvis"}, 7.75}};
         for (const auto &[key, distance] : expected) {
             const auto pick = pickElement(s, r, style);
             QVERIFY(pick);
