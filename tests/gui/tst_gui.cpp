@@ -429,7 +429,7 @@ private slots:
                         panels = b->menu();
         QVERIFY(panels);
         const QList<QDockWidget *> docks = w.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 4); // Status, Model file, Plot, View
+        QCOMPARE(docks.size(), 5); // Status, Model file, Elements, Plot, View
         QCOMPARE(panels->actions().size(), docks.size());
         for (QDockWidget *dock : docks) {
             QVERIFY(dock->isVisible());

@@ -115,8 +115,8 @@ ElementTree::ElementTree(QPlainTextEdit *editor, QWidget *parent)
 
 QString ElementTree::keyText(const Key &key, bool element)
 {
-    // Kinds and Types are names without white space; an ID may hold anything but a newline
-    // (the reader's IDs are one line), so '\n' separates the parts.
+    // Kinds and Types are names without white space, and an ID with a newline is an error the
+    // parser reports: '\n' separates the parts, and no element's key is a group's.
     if (!element)
         return key.type.isNull() ? key.kind : key.kind + '\n' + key.type;
     return key.kind + "\n\n" + key.id + '\n' + QString::number(key.occurrence);
