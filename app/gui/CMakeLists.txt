@@ -2,6 +2,7 @@
 add_library(gaitsym_gui_lib STATIC
     EditorPanel.cpp
     editing/ElementDialog.cpp
+    editing/ElementTree.cpp
     editing/ModelEditing.cpp
     editing/ModelTextEdits.cpp
     MainWindow.cpp

@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
 #include "editing/ModelTextEdits.h"
 
@@ -41,6 +42,7 @@
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QToolBar>
+#include <QTreeWidget>
 #include <QVBoxLayout>
 
 namespace gaitsym::gui {
@@ -102,6 +104,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     connect(&m_fpsTimer, &QTimer::timeout, this, &MainWindow::updateFps);
 
     buildDocks();
+    buildElementDock();
     m_document = new ModelDocument(m_editor, this);
     connect(m_document, &ModelDocument::pathChanged, this, &MainWindow::updateTitle);
     connect(m_document, &ModelDocument::fileChanged, this, &MainWindow::fileChangedOnDisk);
@@ -188,6 +191,116 @@ void MainWindow::buildDocks()
             [this](const QString &text) { statusBar()->showMessage(text, 3000); });
 }
 
+void MainWindow::buildElementDock()
+{
+    auto *dock = new QDockWidget("Elements", this);
+    dock->setObjectName("ElementsDock");
+    m_elementTree = new ElementTree(m_editor, dock);
+    dock->setWidget(m_elementTree);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    resizeDocks({dock}, {240}, Qt::Horizontal);
+    // The tree's selection is the viewport's, and a click in the viewport selects in the tree.
+    connect(m_elementTree, &ElementTree::selectionChanged, this, [this] {
+        selectionToViewport();
+        updateModelActions();
+    });
+    connect(m_viewport, &Viewport::elementClicked, this, [this](const render::ElementKey &key) {
+        const QString kind = elementName(key.kind), id = QString::fromStdString(key.id);
+        if (!m_elementTree->selectElement(kind, id))
+            statusBar()->showMessage(
+                QString("%1 %2 is not in the editor's text as it is now").arg(kind, id), 5000);
+    });
+    // Its context menu is the Model menu, the same actions.
+    QTreeWidget *tree = m_elementTree->tree();
+    tree->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(tree, &QWidget::customContextMenuRequested, this, [this, tree](const QPoint &at) {
+        if (QTreeWidgetItem *item = tree->itemAt(at))
+            tree->setCurrentItem(item);
+        m_modelMenu->exec(tree->viewport()->mapToGlobal(at));
+    });
+    // A double-click edits the element.
+    connect(m_elementTree, &ElementTree::editRequested, this, [this](const ElementRef &element) {
+        m_modelEditing->editElement({element.kind, element.id});
+    });
+    // A load changes which elements can write dump files.
+    connect(this, &MainWindow::modelLoaded, this, &MainWindow::updateModelActions);
+}
+
+void MainWindow::selectionToViewport()
+{
+    const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+    const auto kind = selected ? drawnKind(selected->kind) : std::nullopt;
+    std::optional<render::ElementKey> key;
+    if (kind)
+        key = render::ElementKey{*kind, selected->id.toStdString()};
+    if (key != m_viewport->style().selected) {
+        m_viewport->style().selected = key;
+        m_viewport->update();
+    }
+}
+
+void MainWindow::buildModelMenu()
+{
+    m_modelMenu = menuBar()->addMenu("&Model");
+    // New Element ▸ …, Edit, Rename, Duplicate and Delete.
+    m_modelEditing->addActions(m_modelMenu);
+    m_modelMenu->addSeparator();
+    // Show or hide the selected element in the viewport: a view setting, not an edit.
+    m_visibleAction = m_modelMenu->addAction("&Visible");
+    m_visibleAction->setCheckable(true);
+    m_visibleAction->setToolTip("Show the selected element in the view, or hide it");
+    connect(m_visibleAction, &QAction::triggered, this, [this](bool on) {
+        const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+        const auto kind = selected ? drawnKind(selected->kind) : std::nullopt;
+        if (!kind)
+            return;
+        const render::ElementKey key{*kind, selected->id.toStdString()};
+        if (on)
+            m_viewport->style().hidden.erase(key);
+        else
+            m_viewport->style().hidden.insert(key);
+        m_viewport->update();
+    });
+    // The selected element in or out of the dump files' selection (Output Selection…'s list).
+    m_dumpAction = m_modelMenu->addAction("Write a &Dump File");
+    m_dumpAction->setCheckable(true);
+    connect(m_dumpAction, &QAction::triggered, this, [this](bool on) {
+        const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+        if (!selected || !m_info.dumpable.contains(selected->id))
+            return;
+        QStringList ids = m_dumpIds;
+        ids.removeAll(selected->id);
+        if (on)
+            ids.push_back(selected->id);
+        setDumps(ids, m_dumpFolder);
+        statusBar()->showMessage(
+            (on ? "Writing a dump file for " : "No dump file for ") + selected->id, 5000);
+    });
+    m_modelMenu->addSeparator();
+    updateModelActions();
+}
+
+void MainWindow::updateModelActions()
+{
+    if (!m_modelMenu || !m_elementTree)
+        return;
+    const std::optional<ElementRef> selected = m_elementTree->selectedElement();
+    const auto kind = selected ? drawnKind(selected->kind) : std::nullopt;
+    m_visibleAction->setEnabled(kind.has_value());
+    m_visibleAction->setChecked(kind &&
+                                !m_viewport->style().isHidden(*kind, selected->id.toStdString()));
+    // The kinds whose elements write dump files (-on), once the loaded model has the element.
+    static const QStringList dumpKinds = {"BODY",   "JOINT",    "GEOM",      "MUSCLE",
+                                          "DRIVER", "REPORTER", "DATATARGET"};
+    const bool dumpKind = selected && dumpKinds.contains(selected->kind);
+    const bool loaded = selected && m_info.dumpable.contains(selected->id);
+    m_dumpAction->setEnabled(dumpKind && loaded);
+    m_dumpAction->setChecked(dumpKind && loaded && m_dumpIds.contains(selected->id));
+    m_dumpAction->setToolTip(dumpKind && !loaded
+                                 ? "Apply the text first: the loaded model has no " + selected->id
+                                 : "Write the selected element's dump file while running");
+}
+
 void MainWindow::buildEditMenu()
 {
     QMenu *edit = m_editMenu = menuBar()->addMenu("&Edit");
@@ -199,8 +312,7 @@ void MainWindow::buildEditMenu()
     redo->setEnabled(false);
     connect(m_editor, &QPlainTextEdit::undoAvailable, undo, &QAction::setEnabled);
     connect(m_editor, &QPlainTextEdit::redoAvailable, redo, &QAction::setEnabled);
-    buildElementCommands();
-    m_modelEditing->setUndoActions(undo, redo);
+    buildElementCommands(undo, redo);
     edit->addSeparator();
     connect(addWithKeys(edit, "&Find…", standardKeys(QKeySequence::Find, "Ctrl+F")),
             &QAction::triggered, m_editorPanel, &EditorPanel::showFindBar);
@@ -295,6 +407,7 @@ void MainWindow::buildMenus()
             &QAction::triggered, this, &QWidget::close);
 
     buildEditMenu();
+    buildModelMenu();
 
     QMenu *sim = menuBar()->addMenu("&Simulation");
     m_runAction = sim->addAction("&Run", QKeySequence("Space"), this, &MainWindow::toggleRun);
@@ -407,6 +520,7 @@ QString MainWindow::shortcutsText() const
     }
     const char *viewKeys[][2] = {
         {"Left drag / right drag / wheel", "orbit / pan / zoom"},
+        {"Click", "select the body, geom, muscle or marker (in the Elements dock)"},
         {"Shift+click", "put the 3D cursor on a body (its coordinates go to the clipboard)"},
         {"X, Y, Z", "move the 3D cursor by +Nudge (with a modifier: −Nudge)"},
         {"S", "snap the 3D cursor to the Nudge grid"}};
@@ -989,7 +1103,7 @@ void MainWindow::newModel()
     applyEditor();
 }
 
-void MainWindow::buildElementCommands()
+void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
 {
     ModelEditing::Hooks hooks;
     hooks.apply = [this] { applyEditor(); };
@@ -1005,17 +1119,23 @@ void MainWindow::buildElementCommands()
                     setup.cursorBodyPose = b.pose;
         return setup;
     };
-    // The element at the editor's cursor.
+    // The tree's selection; without one, the element at the editor's cursor.
     hooks.selected = [this]() -> std::optional<SelectedElement> {
+        if (m_elementTree)
+            if (const auto selected = m_elementTree->selectedElement())
+                return SelectedElement{selected->kind, selected->id};
         return elementAt(m_editor->toPlainText(), m_editor->textCursor().position());
     };
-    hooks.select = [](const SelectedElement &) {};
+    hooks.select = [this](const SelectedElement &element) {
+        if (!m_elementTree)
+            return;
+        m_elementTree->refresh();
+        m_elementTree->selectElement(element.kind, element.id);
+    };
     m_modelEditing = new ModelEditing(m_editor, this, hooks);
+    m_modelEditing->setUndoActions(undo, redo);
     connect(m_modelEditing, &ModelEditing::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
-    if (!m_modelMenu)
-        m_modelMenu = menuBar()->addMenu("&Model");
-    m_modelEditing->addActions(m_modelMenu);
 }
 
 void MainWindow::newFromGeometry(const QStringList &meshFiles)
@@ -1161,6 +1281,7 @@ void MainWindow::setDumps(const QStringList &ids, const QString &folder)
 {
     m_dumpIds = ids;
     m_dumpFolder = folder;
+    updateModelActions();
     QMetaObject::invokeMethod(m_worker, "setDumps", Qt::QueuedConnection, Q_ARG(QStringList, ids),
                               Q_ARG(QString, folder));
     restartSimulation();

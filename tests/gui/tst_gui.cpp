@@ -429,7 +429,7 @@ private slots:
                         panels = b->menu();
         QVERIFY(panels);
         const QList<QDockWidget *> docks = w.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 4); // Status, Model file, Plot, View
+        QCOMPARE(docks.size(), 5); // Status, Model file, Elements, Plot, View
         QCOMPARE(panels->actions().size(), docks.size());
         for (QDockWidget *dock : docks) {
             QVERIFY(dock->isVisible());
@@ -824,6 +824,7 @@ private slots:
 int runWindowTests(int argc, char **argv);  // tst_window.cpp
 int runEditingTests(int argc, char **argv); // tst_editing.cpp
 int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
+int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 
 int main(int argc, char **argv)
 {
@@ -847,6 +848,8 @@ int main(int argc, char **argv)
     }
     if (wanted("TestEditing"))
         result |= runEditingTests(argc, argv);
+    if (wanted("TestElementTree"))
+        result |= runElementTreeTests(argc, argv);
     if (wanted("TestModelBuilding"))
         result |= runModelBuildingTests(argc, argv);
     if (wanted("TestWindow"))

@@ -3,6 +3,7 @@
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "editing/ElementDialog.h"
+#include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
 
 #include "config/AttributeSchema.h"
@@ -30,6 +31,8 @@
 #include <QTest>
 #include <QTextCursor>
 #include <QTimer>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QToolButton>
 
 #include <set>
@@ -140,20 +143,30 @@ QString createThroughDialog(MainWindow &w, const QString &kind, const Values &va
     return {};
 }
 
-// Puts the editor's cursor in an element's text (the element the Model menu's commands act
-// on, as the tree's selection does) with Edit ▸ Find.
-bool selectInEditor(MainWindow &w, const QString &kind, const QString &id)
+// Selects an element with a click on it in the Elements tree (its groups opened first, as a
+// user would), once the tree has caught up with the text.
+bool selectInTree(MainWindow &w, const QString &kind, const QString &id)
 {
-    if (!trigger(w, "Find…"))
-        return false;
-    auto *find = w.findChild<QLineEdit *>("FindText");
-    if (!find)
-        return false;
-    QTest::keyClick(find, Qt::Key_A, Qt::ControlModifier);
-    QTest::keyClicks(find, " ID=\"" + id + "\""); // not Body1ID="..."
-    QTest::keyClick(find, Qt::Key_Return);
-    const auto at = elementAt(w.editor()->toPlainText(), w.editor()->textCursor().position());
-    return at && at->kind == kind && at->id == id;
+    ElementTree *elements = w.elementTree();
+    QTest::qWait(ElementTree::kDebounceMilliseconds + 100);
+    QTreeWidget *tree = elements->tree();
+    for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+        QTreeWidgetItem *item = *it;
+        QTreeWidgetItem *top = item;
+        while (top->parent())
+            top = top->parent();
+        if (item->childCount() > 0 || item->text(0) != (id.isEmpty() ? kind : id) ||
+            !top->text(0).startsWith(kind + " ("))
+            continue;
+        for (QTreeWidgetItem *p = item->parent(); p; p = p->parent())
+            p->setExpanded(true);
+        tree->scrollToItem(item);
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, {},
+                          tree->visualItemRect(item).center());
+        const auto selected = elements->selectedElement();
+        return selected && selected->kind == kind && selected->id == id;
+    }
+    return false;
 }
 
 double scoreOf(const QString &path)
@@ -305,7 +318,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(openAndWait(w, model));
-        QVERIFY(selectInEditor(w, "JOINT", "LeftKneeJoint"));
+        QVERIFY(selectInTree(w, "JOINT", "LeftKneeJoint"));
         QStringList errors;
         auto answered = fillAndAccept({{"ParamHiStop", "0.25"}}, &errors);
         const int loads = loadsEnded(w);
@@ -352,7 +365,7 @@ private slots:
         QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
         QVERIFY(hasAction("Undo Edit GLOBAL"));
 
-        QVERIFY(selectInEditor(w, "BODY", "Shank"));
+        QVERIFY(selectInTree(w, "BODY", "Shank"));
         answered = whenModal([](QWidget *modal) {
             auto *line = modal->findChild<QLineEdit *>();
             QTest::keyClick(line, Qt::Key_A, Qt::ControlModifier);
@@ -366,7 +379,7 @@ private slots:
         QVERIFY(!renamed.contains("Shank"));
         QCOMPARE(renamed.count("Tibia"), original.count("Shank") + 2); // the marker's two
 
-        QVERIFY(selectInEditor(w, "BODY", "Tibia"));
+        QVERIFY(selectInTree(w, "BODY", "Tibia"));
         QString question;
         auto asked = answerQuestion(QMessageBox::Yes, &question);
         QVERIFY(trigger(w, "Delete Element…"));
@@ -402,7 +415,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(openAndWait(w, model));
-        QVERIFY(selectInEditor(w, "BODY", "Thigh"));
+        QVERIFY(selectInTree(w, "BODY", "Thigh"));
         // The dependents listed, then: which body instead (Shank, the one left).
         auto chose = std::make_shared<bool>(false);
         auto asked = whenModal([chose](QWidget *modal) {
@@ -435,7 +448,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(openAndWait(w, model));
         const QString before = w.editor()->toPlainText();
-        QVERIFY(selectInEditor(w, "GEOM", "Foot"));
+        QVERIFY(selectInTree(w, "GEOM", "Foot"));
         const int loads = loadsEnded(w);
         QVERIFY(trigger(w, "Duplicate Element"));
         QVERIFY(QTest::qWaitFor([&] { return loadsEnded(w) > loads; }, 30000));
@@ -463,7 +476,7 @@ private slots:
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(openAndWait(w, kHandWritten));
-        QVERIFY(selectInEditor(w, "DRIVER", "ExtensorDriver"));
+        QVERIFY(selectInTree(w, "DRIVER", "ExtensorDriver"));
         QList<QPointF> points;
         auto answered = whenModal([&](QWidget *modal) {
             if (auto *view = modal->findChild<QChartView *>("DriverPlot"))
