@@ -904,7 +904,8 @@ void MainWindow::onFrame(std::shared_ptr<const scene::Scene> scene, const RunSta
         m_fps->clear();
     }
     // Framed once there is something to frame (File ▸ New's model starts empty).
-    if (m_needsFraming && scene && !scene->bodies.empty()) {
+    if (const auto drawn = m_viewport->currentScene();
+        m_needsFraming && drawn && !drawn->bodies.empty()) {
         m_viewport->frameScene();
         m_needsFraming = false;
     }

@@ -567,7 +567,10 @@ std::vector<TextReplacement> renameEdits(const XmlDocument &doc, const std::stri
     return edits;
 }
 
-std::string elementIdOf(const XmlElement &element) { return elementId(element); }
+std::string elementIdOf(const XmlElement &element)
+{
+    return elementId(element);
+}
 
 std::string idProblem(const XmlDocument &doc, const std::string &kind, const std::string &id,
                       std::optional<size_t> self)

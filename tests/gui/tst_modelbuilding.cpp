@@ -19,21 +19,22 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
-#include <QMessageBox>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextCursor>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
-#include <QToolButton>
 
 #include <set>
 
@@ -355,7 +356,8 @@ private slots:
         const QString original = w.editor()->toPlainText();
         auto hasAction = [&](const QString &text) { return findAction(w, text) != nullptr; };
 
-        CREATE(w, "MARKER", {{"ID", "AnkleMarker"}, {"BodyID", "Shank"}, {"Position", "Shank 0 0 -0.2"}});
+        CREATE(w, "MARKER",
+               {{"ID", "AnkleMarker"}, {"BodyID", "Shank"}, {"Position", "Shank 0 0 -0.2"}});
         QVERIFY(hasAction("Undo Create MARKER AnkleMarker"));
 
         QStringList errors;
@@ -386,7 +388,7 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return *asked; }, 20000));
         // Everything on the shank goes with it.
         for (const char *dependent : {"JOINT Knee", "GEOM Foot", "MUSCLE Extensor",
-                                         "DRIVER ExtensorDriver", "MARKER AnkleMarker"})
+                                      "DRIVER ExtensorDriver", "MARKER AnkleMarker"})
             QVERIFY2(question.contains(QLatin1String(dependent)), qPrintable(question));
         QVERIFY(hasAction("Undo Delete BODY Tibia"));
         const QString edited = w.editor()->toPlainText();
@@ -395,12 +397,12 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000));
 
         // Undone in turn, each named for its step.
-        for (const char *step : {"Delete BODY Tibia", "Rename BODY Shank to Tibia",
-                                    "Edit GLOBAL", "Create MARKER AnkleMarker"})
+        for (const char *step : {"Delete BODY Tibia", "Rename BODY Shank to Tibia", "Edit GLOBAL",
+                                 "Create MARKER AnkleMarker"})
             QVERIFY2(trigger(w, "Undo " + QString(step)), step);
         QCOMPARE(w.editor()->toPlainText(), original);
         for (const char *step : {"Create MARKER AnkleMarker", "Edit GLOBAL",
-                                    "Rename BODY Shank to Tibia", "Delete BODY Tibia"})
+                                 "Rename BODY Shank to Tibia", "Delete BODY Tibia"})
             QVERIFY2(trigger(w, "Redo " + QString(step)), step);
         QCOMPARE(w.editor()->toPlainText(), edited);
         QVERIFY(QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000));
@@ -459,9 +461,8 @@ private slots:
         // The copy differs from the original in its ID alone: the text grew by the element,
         // "_2", a line break and the indentation.
         QCOMPARE(after.size() - before.size(),
-                 before.mid(before.indexOf("<GEOM"),
-                            before.indexOf("/>", before.indexOf("<GEOM")) + 2 -
-                                before.indexOf("<GEOM"))
+                 before.mid(before.indexOf("<GEOM"), before.indexOf("/>", before.indexOf("<GEOM")) +
+                                                         2 - before.indexOf("<GEOM"))
                          .size() +
                      2 /* "_2" */ + 1 /* line break */ + 2 /* indentation */);
         QVERIFY(trigger(w, "Undo Duplicate GEOM Foot"));
@@ -599,6 +600,42 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return edit->isEnabled(); }, 5000));
     }
 
+    // The hinge's dialog as docs/gui.md shows it: every Hinge field, the parser's word; with
+    // GAITSYM_DOCS_PICTURES set (tools/screenshot-dialog.sh), its picture is written there.
+    void dialogPictureForTheDocs()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, kHandWritten));
+        QVERIFY(selectInTree(w, "JOINT", "Knee"));
+        QImage picture;
+        QStringList missing, problems;
+        auto answered = whenModal([&](QWidget *modal) {
+            auto *dialog = qobject_cast<ElementDialog *>(modal);
+            for (const char *field :
+                 {"ID", "Type", "Body1ID", "Body2ID", "HingeAnchor", "HingeAxis",
+                  "StartAngleReference", "ParamLoStop", "ParamHiStop"})
+                if (!dialog->field(field))
+                    missing << field;
+            // Its field's help is the tooltip.
+            if (dialog->field("HingeAxis")->toolTip().isEmpty())
+                missing << "HingeAxis's tooltip";
+            QTest::qWait(400);
+            problems = dialog->problems();
+            picture = modal->grab().toImage();
+            dialog->reject();
+        });
+        QVERIFY(trigger(w, "Edit Element…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY2(missing.isEmpty(), qPrintable(missing.join(", ")));
+        QCOMPARE(problems, QStringList{"No problems"});
+        QVERIFY(picture.width() >= 400 && picture.height() >= 400);
+        const QString folder = qEnvironmentVariable("GAITSYM_DOCS_PICTURES");
+        if (!folder.isEmpty())
+            QVERIFY(picture.save(folder + "/element-dialog.png"));
+    }
+
     // Every dialog refuses an invalid value, and says what the parser says of it.
     void everyDialogRefusesAnInvalidValueWithTheParsersMessage()
     {
@@ -631,8 +668,15 @@ private slots:
         int dialogs = 0;
         for (const ElementDescription &e : elementDescriptions()) {
             const std::vector<std::string> none = {""};
-            for (const std::string &type : e.types.empty() ? none : e.types) {
-                const std::string strap = e.straps.empty() ? "" : e.straps.front();
+            // Every Type; a muscle's straps with its first Type.
+            std::vector<std::pair<std::string, std::string>> kinds;
+            for (const std::string &type : e.types.empty() ? none : e.types)
+                kinds.push_back({type, e.straps.empty() ? "" : e.straps.front()});
+            for (size_t i = 1; i < e.straps.size(); ++i)
+                kinds.push_back({e.types.front(), e.straps[i]});
+            for (const auto &kind : kinds) {
+                // Named copies, for the dialog's answer to capture.
+                const std::string type = kind.first, strap = kind.second;
                 // The value to spoil: the first number the element must have.
                 const AttributeDescription *spoilt = nullptr;
                 for (const AttributeDescription *a : attributesFor(e, type, strap))
@@ -665,7 +709,7 @@ private slots:
                               {"SanityCheckAxis", "y"}};
                 }
                 QVERIFY2(spoilt, qPrintable(QString::fromStdString(e.name + " " + type)));
-                const QString name = QString::fromStdString(e.name + " " + type);
+                const QString name = QString::fromStdString(e.name + " " + type + " " + strap);
                 QStringList shown, problems, failures;
                 bool refused = false;
                 auto answered = whenModal([&](QWidget *modal) {
@@ -677,6 +721,11 @@ private slots:
                     }
                     if (!type.empty()) {
                         const QString p = setField(modal, "Type", QString::fromStdString(type));
+                        if (!p.isEmpty())
+                            failures << p;
+                    }
+                    if (!strap.empty()) {
+                        const QString p = setField(modal, "Strap", QString::fromStdString(strap));
                         if (!p.isEmpty())
                             failures << p;
                     }
@@ -726,9 +775,10 @@ private slots:
                 QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
                 QVERIFY2(failures.isEmpty(), qPrintable(name + ": " + failures.join("; ")));
                 QVERIFY2(refused, qPrintable(name + " accepted " + bad));
-                QVERIFY2(!problems.isEmpty(), qPrintable(name + ": the parser finds no error in " +
-                                                         QString::fromStdString(spoilt->name) +
-                                                         "; the dialog shows " + shown.join(" | ")));
+                QVERIFY2(!problems.isEmpty(),
+                         qPrintable(name + ": the parser finds no error in " +
+                                    QString::fromStdString(spoilt->name) + "; the dialog shows " +
+                                    shown.join(" | ")));
                 QVERIFY2(shown.join("\n").contains(problems.front()),
                          qPrintable(name + " shows " + shown.join(" | ") + "; the parser says " +
                                     problems.front()));

@@ -139,6 +139,7 @@ struct ElementDialog::Private {
 
     QComboBox *typeBox = nullptr, *strapBox = nullptr;
     QSpinBox *viaCount = nullptr;
+    QFormLayout *kinds = nullptr; // Type, Strap and the number of via points
     QWidget *formHost = nullptr;
     QFormLayout *form = nullptr;
     QLabel *groupNotes = nullptr;
@@ -212,7 +213,7 @@ ElementDialog::ElementDialog(ElementDialogSetup setup, QWidget *parent)
     layout->addWidget(help);
 
     // Type and Strap choose the rows.
-    auto *kinds = new QFormLayout();
+    auto *kinds = d->kinds = new QFormLayout();
     d->type = d->element ? d->original("Type") : d->setup.type;
     if (d->type.isEmpty())
         d->type = q(d->description->defaultType.empty() && !d->description->types.empty()
@@ -421,10 +422,7 @@ void ElementDialog::buildForm()
     d->fields.clear();
     const std::string type = s(d->type), strap = s(d->strap);
     const bool nPoint = d->strap == "NPoint";
-    d->viaCount->setEnabled(nPoint);
-    d->viaCount->setVisible(nPoint);
-    if (auto *label = qobject_cast<QFormLayout *>(d->viaCount->parentWidget()->layout()))
-        (void)label;
+    d->kinds->setRowVisible(d->viaCount, nPoint);
     const int vias = d->viaCount->value();
 
     QStringList notes;
@@ -502,8 +500,11 @@ void ElementDialog::buildForm()
                                          [&](const Field &other) { return other.value() == w; }))
                             initial = w;
                 }
+                // A value as the file has it stays a choice (a reference to nothing says so).
                 if (!initial.isEmpty() && box->findData(initial) < 0)
-                    box->addItem(initial + " (not found)", initial);
+                    box->addItem(a->kind == ValueKind::Reference ? initial + " (not found)"
+                                                                 : initial,
+                                 initial);
                 box->setCurrentIndex(std::max(0, box->findData(initial)));
                 f.value = [box] { return box->currentData().toString(); };
                 connect(box, &QComboBox::currentIndexChanged, this,
@@ -651,8 +652,8 @@ QList<TextEdit> ElementDialog::edits() const
         }
         const Insertion at =
             insertionPoint(d->document, s(d->setup.modelText), s(d->name), references);
-        return {TextEdit{int(at.position), 0,
-                         "\n" + q(at.indentation) + elementText(d->name, now)}};
+        return {
+            TextEdit{int(at.position), 0, "\n" + q(at.indentation) + elementText(d->name, now)}};
     }
     QList<TextEdit> edits;
     const XmlElement &e = *d->element;

@@ -289,8 +289,7 @@ bool ModelEditing::renameElement(const SelectedElement &element)
             .trimmed();
     if (!ok || id == element.id)
         return false;
-    const std::string problem =
-        idProblem(parsed->document, s(element.kind), s(id), size_t(index));
+    const std::string problem = idProblem(parsed->document, s(element.kind), s(id), size_t(index));
     if (!problem.empty()) {
         QMessageBox::warning(m_parent, title, "Cannot rename to " + id + ": " + q(problem));
         return false;
@@ -379,17 +378,17 @@ bool ModelEditing::deleteElement(const SelectedElement &element)
                             q(document.elements[r.element].attributes[r.attribute].name);
         if (!bodies.isEmpty()) {
             bool ok = false;
-            const QString body = QInputDialog::getItem(
-                m_parent, title,
-                settings.join(" and ") + " name " + element.id + ". Which body instead?", bodies,
-                0, false, &ok);
+            const QString body = QInputDialog::getItem(m_parent, title,
+                                                       settings.join(" and ") + " name " +
+                                                           element.id + ". Which body instead?",
+                                                       bodies, 0, false, &ok);
             if (!ok)
                 return false;
             for (const IdReference &r : dependents.settings)
                 edits.append({int(r.range.begin), int(r.range.end - r.range.begin), body});
         } else {
             emit message(settings.join(" and ") + " name no body now: the model cannot run "
-                                                   "until a BODY is added and named there");
+                                                  "until a BODY is added and named there");
         }
     }
     // Each element with the white space before it on its line and that line's break.
