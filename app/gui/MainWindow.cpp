@@ -220,7 +220,7 @@ void MainWindow::buildElementDock()
     });
     // A double-click edits the element.
     connect(m_elementTree, &ElementTree::editRequested, this, [this](const ElementRef &element) {
-        m_modelEditing->editElement({element.kind, element.id});
+        m_modelEditing->editElement({element.kind, element.id, element.index});
     });
     // A load changes which elements can write dump files.
     connect(this, &MainWindow::modelLoaded, this, &MainWindow::updateModelActions);
@@ -1124,7 +1124,7 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     hooks.selected = [this]() -> std::optional<SelectedElement> {
         if (m_elementTree)
             if (const auto selected = m_elementTree->selectedElement())
-                return SelectedElement{selected->kind, selected->id};
+                return SelectedElement{selected->kind, selected->id, selected->index};
         return elementAt(m_editor->toPlainText(), m_editor->textCursor().position());
     };
     hooks.select = [this](const SelectedElement &element) {

@@ -499,7 +499,7 @@ private slots:
     }
 
     // "Use cursor" writes the 3D cursor's point in the world, or in the element's body's frame
-    // at the model's start.
+    // at the model's start; an axis, the direction from the element's point to the cursor.
     void useCursorWritesThePointInTheChosenFrame()
     {
         MainWindow w;
@@ -545,6 +545,29 @@ private slots:
         QCOMPARE(local.size(), 3);
         QVERIFY(qAbs(local[0] - 0.1) < 1e-12 && qAbs(local[1] - 0.02) < 1e-12 &&
                 qAbs(local[2] + 0.1) < 1e-12);
+
+        // A hinge's axis: from its anchor to the cursor.
+        QString axis;
+        answered = whenModal([&](QWidget *modal) {
+            setField(modal, "HingeAnchor", "0 0 0.575");
+            auto *button = modal->findChild<QToolButton *>("HingeAxisUseCursor");
+            QTimer::singleShot(200, [] {
+                if (QWidget *menu = QApplication::activePopupWidget()) {
+                    QTest::keyClick(menu, Qt::Key_Down);
+                    QTest::keyClick(menu, Qt::Key_Return);
+                }
+            });
+            QTest::mouseClick(button, Qt::LeftButton);
+            QTest::qWait(400);
+            axis = modal->findChild<QLineEdit *>("HingeAxis")->text();
+            static_cast<QDialog *>(modal)->reject();
+        });
+        QVERIFY(trigger(w, "New JOINT…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        const QList<double> d = numbers(axis);
+        QCOMPARE(d.size(), 3);
+        const Eigen::Vector3d expected = Eigen::Vector3d(0.1, 0.02, 0.125).normalized();
+        QVERIFY2((Eigen::Vector3d(d[0], d[1], d[2]) - expected).norm() < 1e-11, qPrintable(axis));
     }
 
     // Under OldStyleInputs (the default before IOCONTROL says otherwise) GaitSym 2014 reads a
@@ -618,6 +641,9 @@ private slots:
                   "StartAngleReference", "ParamLoStop", "ParamHiStop"})
                 if (!dialog->field(field))
                     missing << field;
+            // An ID changes through Rename, which changes the references too.
+            if (auto *id = qobject_cast<QLineEdit *>(dialog->field("ID")); !id || !id->isReadOnly())
+                missing << "a read-only ID";
             // Its field's help is the tooltip.
             if (dialog->field("HingeAxis")->toolTip().isEmpty())
                 missing << "HingeAxis's tooltip";
@@ -634,6 +660,46 @@ private slots:
         const QString folder = qEnvironmentVariable("GAITSYM_DOCS_PICTURES");
         if (!folder.isEmpty())
             QVERIFY(picture.save(folder + "/element-dialog.png"));
+    }
+
+    // What GaitSym 2014 requires is always written (an empty hinge stop is refused), and an
+    // error the element already had does not stop an edit of something else.
+    void requiredIn2014IsWrittenAndOldErrorsDoNotBlock()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(waitForLoad(w, [&] { return trigger(w, "New"); }, false));
+        // GLOBAL has no DistanceTravelledBodyID yet (there is no body): TimeLimit still edits.
+        QStringList errors;
+        auto answered = fillAndAccept({{"TimeLimit", "2"}}, &errors);
+        QVERIFY(trigger(w, "New GLOBAL…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join("; ")));
+        QVERIFY(w.editor()->toPlainText().contains("TimeLimit=\"2\""));
+
+        CREATE(w, "BODY",
+               {{"ID", "Thigh"}, {"Mass", "2"}, {"MOI", "0.02 0.02 0.005 0 0 0"},
+                {"Position", "0 0 0.8"}, {"Quaternion", "1 0 0 0"}, {"LinearVelocity", "0 0 0"},
+                {"AngularVelocity", "0 0 0"}});
+        QStringList problems;
+        bool refused = false;
+        answered = whenModal([&](QWidget *modal) {
+            for (const auto &[field, value] :
+                 Values{{"Type", "Hinge"}, {"Body1ID", "World"}, {"Body2ID", "Thigh"},
+                        {"HingeAnchor", "0 0 1"}, {"HingeAxis", "0 1 0"}, {"ParamHiStop", "1"}})
+                setField(modal, field, value);
+            QTest::qWait(300);
+            QTest::mouseClick(okButton(modal), Qt::LeftButton);
+            refused = modal->isVisible();
+            problems = qobject_cast<ElementDialog *>(modal)->problems();
+            static_cast<QDialog *>(modal)->reject();
+        });
+        QVERIFY(trigger(w, "New JOINT…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 20000));
+        QVERIFY(refused);
+        QVERIFY2(problems.join("\n").contains("GaitSym 2014 requires ParamLoStop"),
+                 qPrintable(problems.join("\n")));
     }
 
     // Every dialog refuses an invalid value, and says what the parser says of it.

@@ -151,27 +151,29 @@ struct ElementDialog::Private {
     // Values typed so far by attribute name, kept when the Type changes.
     std::map<QString, QString> typed;
     std::vector<Diagnostic> problems;
-    std::vector<QString> ownProblems;              // forms GaitSym 2014 would read differently
+    std::vector<QString> ownProblems; // forms GaitSym 2014 would read differently
+    std::vector<QString> ownNotes;
+    // The errors the element had before this dialog ("attribute|message"): listed, but they do
+    // not stop OK, so that a file can be mended one value at a time.
+    std::set<std::string> originalErrors;
     std::map<std::string, scene::Pose> startPoses; // bodies at the model's start, by ID
 
+    // The element's attributes by name, in any case (as the parser reads them).
+    const XmlAttribute *originalAttribute(const QString &attribute) const
+    {
+        if (!element)
+            return nullptr;
+        for (const auto &a : element->attributes)
+            if (iequals(a.name, s(attribute)))
+                return &a;
+        return nullptr;
+    }
     QString original(const QString &attribute) const
     {
-        if (!element)
-            return {};
-        for (const auto &a : element->attributes)
-            if (q(a.name) == attribute)
-                return q(a.value);
-        return {};
+        const XmlAttribute *a = originalAttribute(attribute);
+        return a ? q(a->value) : QString();
     }
-    bool hasOriginal(const QString &attribute) const
-    {
-        if (!element)
-            return false;
-        for (const auto &a : element->attributes)
-            if (q(a.name) == attribute)
-                return true;
-        return false;
-    }
+    bool hasOriginal(const QString &attribute) const { return originalAttribute(attribute); }
     QString fieldValue(const QString &attribute) const
     {
         for (const Field &f : fields)
@@ -312,6 +314,13 @@ ElementDialog::ElementDialog(ElementDialogSetup setup, QWidget *parent)
         connect(d->strapBox, &QComboBox::currentTextChanged, this, rebuild);
     connect(d->viaCount, &QSpinBox::valueChanged, this, rebuild);
     buildForm();
+    if (d->element) {
+        // What the parser says of the element as the file has it now.
+        check();
+        for (const Diagnostic &p : d->problems)
+            if (p.severity == Severity::Error)
+                d->originalErrors.insert(p.attribute + "|" + p.message);
+    }
     check();
     resize(620, 680);
 }
@@ -347,8 +356,10 @@ bool ElementDialog::hasErrors() const
 {
     if (!d->ownProblems.empty())
         return true;
-    return std::any_of(d->problems.begin(), d->problems.end(),
-                       [](const Diagnostic &p) { return p.severity == Severity::Error; });
+    return std::any_of(d->problems.begin(), d->problems.end(), [this](const Diagnostic &p) {
+        return p.severity == Severity::Error &&
+               !d->originalErrors.count(p.attribute + "|" + p.message);
+    });
 }
 
 QWidget *ElementDialog::field(const QString &attribute) const
@@ -485,7 +496,11 @@ void ElementDialog::buildForm()
                             words << "World";
                         else
                             kinds.push_back(w);
-                    for (const auto &id : referableIds(d->document, d->referenceLimit(), kinds))
+                    const auto ids =
+                        d->element
+                            ? referableIds(d->document, size_t(d->setup.elementIndex), s(name))
+                            : referableIds(d->document, d->referenceLimit(), kinds);
+                    for (const auto &id : ids)
                         words << q(id);
                 }
                 for (const QString &w : words)
@@ -511,19 +526,34 @@ void ElementDialog::buildForm()
                         [this] { d->checkTimer.start(); });
                 widget = box;
             } else {
-                auto *line = new QLineEdit(initial, d->formHost);
+                auto *line = new QLineEdit(d->formHost);
+                line->setMaxLength(std::numeric_limits<int>::max()); // long value lists
+                line->setText(initial);
                 if (!a->defaultValue.empty())
                     line->setPlaceholderText("default: " + q(a->defaultValue));
-                f.value = [line] { return line->text().trimmed(); };
+                f.value = [line] { return line->text(); };
                 connect(line, &QLineEdit::textEdited, this, [this] { d->checkTimer.start(); });
                 widget = line;
             }
             widget->setObjectName(name);
+            if (a->kind == ValueKind::Identifier && d->element) {
+                // A changed ID would leave every reference behind: Rename changes them too.
+                static_cast<QLineEdit *>(widget)->setReadOnly(true);
+                tip += "\nTo change it, use Model ▸ Rename Element… (F2), which changes every "
+                       "reference to it too";
+            }
             widget->setToolTip(tip);
 
-            // Points can be taken from the 3D cursor.
+            // Points can be taken from the 3D cursor, and axes as the direction from the
+            // element's first point (a hinge's anchor, a cylinder's position) to it.
             QWidget *fieldWidget = widget;
-            if (a->kind == ValueKind::Point) {
+            const bool direction =
+                a->kind == ValueKind::Direction &&
+                std::any_of(d->fields.begin(), d->fields.end(), [&](const Field &f) {
+                    return f.description->kind == ValueKind::Point &&
+                           frameBodyAttribute(d->name, f.name) == frameBodyAttribute(d->name, name);
+                });
+            if (a->kind == ValueKind::Point || direction) {
                 auto *row = new QWidget(d->formHost);
                 auto *h = new QHBoxLayout(row);
                 h->setContentsMargins(0, 0, 0, 0);
@@ -534,15 +564,23 @@ void ElementDialog::buildForm()
                 use->setPopupMode(QToolButton::InstantPopup);
                 auto *menu = new QMenu(use);
                 auto *line = static_cast<QLineEdit *>(widget);
-                menu->addAction("In World Coordinates", this,
-                                [this, line, name] { useCursor(line, name, false); });
-                menu->addAction("In Its Body's Coordinates", this,
-                                [this, line, name] { useCursor(line, name, true); });
+                menu->addAction(
+                    direction ? "Towards the Cursor, in World Coordinates" : "In World Coordinates",
+                    this,
+                    [this, line, name, direction] { useCursor(line, name, false, direction); });
+                menu->addAction(direction ? "Towards the Cursor, in Its Body's Coordinates"
+                                          : "In Its Body's Coordinates",
+                                this, [this, line, name, direction] {
+                                    useCursor(line, name, true, direction);
+                                });
                 use->setMenu(menu);
                 use->setEnabled(d->setup.cursor.has_value());
-                use->setToolTip(d->setup.cursor ? "Put the 3D cursor's position here"
-                                                : "Shift + click a body in the view to place "
-                                                  "the 3D cursor first");
+                QString useTip = direction ? "The direction from this element's first point to "
+                                             "the 3D cursor"
+                                           : "The 3D cursor's position";
+                if (!d->setup.cursor)
+                    useTip += " (Shift + click a body in the view to place the cursor first)";
+                use->setToolTip(useTip);
                 h->addWidget(use);
                 fieldWidget = row;
             }
@@ -612,15 +650,23 @@ AttributeList ElementDialog::attributes() const
     if (d->strapBox)
         values["Strap"] = d->strap;
 
+    // Names compare in any case, as the parser reads them.
     std::set<QString> written;
+    auto key = [](const QString &name) { return name.toLower(); };
     if (d->element) {
-        // The element's own order, with each value as the dialog has it.
+        // The element's own order and spelling, with each value as the dialog has it; a value
+        // that differs only in white space at its ends is the file's, untouched.
         for (const auto &a : d->element->attributes) {
             const QString name = q(a.name);
-            written.insert(name);
-            if (auto it = values.find(name); it != values.end()) {
-                if (!it->second.isEmpty())
-                    list.append({name, it->second});
+            written.insert(key(name));
+            auto it = std::find_if(values.begin(), values.end(),
+                                   [&](const auto &v) { return key(v.first) == key(name); });
+            if (it != values.end()) {
+                QString value = it->second;
+                if (value.trimmed() == q(a.value).trimmed())
+                    value = q(a.value);
+                if (!value.trimmed().isEmpty())
+                    list.append({name, value});
             } else if (stays(a.name)) {
                 list.append({name, q(a.value)});
             }
@@ -628,14 +674,15 @@ AttributeList ElementDialog::attributes() const
     }
     // Then the new ones: ID, Type and Strap first, the rest in the form's order.
     for (const QString &first : {QString("ID"), QString("Type"), QString("Strap")})
-        if (!written.count(first) && values.count(first) && !values[first].isEmpty()) {
-            list.append({first, values[first]});
-            written.insert(first);
+        if (!written.count(key(first)) && values.count(first) &&
+            !values[first].trimmed().isEmpty()) {
+            list.append({first, values[first].trimmed()});
+            written.insert(key(first));
         }
     for (const Field &f : d->fields)
-        if (!written.count(f.name) && !f.value().isEmpty()) {
-            list.append({f.name, f.value()});
-            written.insert(f.name);
+        if (!written.count(key(f.name)) && !f.value().trimmed().isEmpty()) {
+            list.append({f.name, f.value().trimmed()});
+            written.insert(key(f.name));
         }
     return list;
 }
@@ -652,6 +699,8 @@ QList<TextEdit> ElementDialog::edits() const
         }
         const Insertion at =
             insertionPoint(d->document, s(d->setup.modelText), s(d->name), references);
+        if (at.position < 0)
+            return {}; // no root element to put it in (the commands refuse such a text)
         return {
             TextEdit{int(at.position), 0, "\n" + q(at.indentation) + elementText(d->name, now)}};
     }
@@ -702,6 +751,8 @@ void ElementDialog::check()
     if (!d->description)
         return;
     const QList<TextEdit> changes = edits();
+    if (!d->element && changes.isEmpty())
+        return;
     const QString candidate = editedText(d->setup.modelText, changes);
     // Where the element stands in the candidate text.
     std::int64_t begin = 0, end = 0;
@@ -730,7 +781,7 @@ void ElementDialog::check()
             break;
         if (e.name == "IOCONTROL")
             for (const auto &a : e.attributes)
-                if (a.name == "OldStyleInputs")
+                if (iequals(a.name, "OldStyleInputs"))
                     if (auto b = parseBoolean(a.value))
                         d->oldStyle = *b;
     }
@@ -756,7 +807,7 @@ void ElementDialog::check()
             kind != ValueKind::Orientation)
             continue;
         // What the user has not changed stays as the file has it.
-        if (d->element && f.value() == d->original(f.name))
+        if (d->element && f.value().trimmed() == d->original(f.name).trimmed())
             continue;
         const auto tokens = tokenize(s(f.value()));
         if (tokens.empty() || !startsWithLetter(tokens[0]))
@@ -778,12 +829,41 @@ void ElementDialog::check()
         }
     }
 
+    // What GaitSym 2014 requires is always written: a field emptied (or never filled) is
+    // refused rather than left out.
+    for (const Field &f : d->fields) {
+        if (f.description->presence != Presence::RequiredIn2014 || !f.value().trimmed().isEmpty())
+            continue;
+        if (d->element && !d->hasOriginal(f.name))
+            continue; // the file never had it: not this edit's doing
+        QString problem = "GaitSym 2014 requires " + f.name +
+                          ", so it is always written; give a "
+                          "value";
+        if (f.name.contains("Stop") && d->name == "JOINT")
+            problem += " (a hinge stop at or beyond ±π, such as -4 and 4, stops nothing)";
+        own[f.name] = problem;
+        d->ownProblems.push_back(f.name + ": " + problem);
+    }
+    // Axes that GaitSym 2014 converted as points (docs/compatibility.md): said, not refused.
+    d->ownNotes.clear();
+    for (const Field &f : d->fields)
+        if ((f.name == "CylinderAxis" || (d->name == "JOINT" && f.name == "Axis") ||
+             (d->name == "REPORTER" && (f.name == "Axis" || f.name == "DirectionAxis"))) &&
+            !f.value().trimmed().isEmpty() &&
+            !(d->element && f.value().trimmed() == d->original(f.name).trimmed()))
+            d->ownNotes.push_back(f.name + ": GaitSym 2014 converted this axis as a point (a "
+                                           "relative one shifted by the body's position); this "
+                                           "version reads a direction, so the two read it alike "
+                                           "only for a body at the origin");
+
     // The list, and each field's own message.
     d->problemList->clear();
     for (const QString &p : d->ownProblems) {
         auto *item = new QListWidgetItem("error: " + p, d->problemList);
         item->setForeground(QColor(176, 0, 32));
     }
+    for (const QString &p : d->ownNotes)
+        new QListWidgetItem("note: " + p, d->problemList);
     std::map<QString, QString> byField = own;
     for (const Diagnostic &p : d->problems) {
         const QString severity = p.severity == Severity::Error     ? "error"
@@ -793,6 +873,10 @@ void ElementDialog::check()
         if (!p.attribute.empty())
             text += q(p.attribute) + ": ";
         text += q(p.message);
+        const bool already =
+            p.severity == Severity::Error && d->originalErrors.count(p.attribute + "|" + p.message);
+        if (already)
+            text += " (already in the file)";
         auto *item = new QListWidgetItem(text, d->problemList);
         if (p.severity == Severity::Error) {
             item->setForeground(QColor(176, 0, 32));
@@ -838,7 +922,8 @@ void ElementDialog::check()
     }
 }
 
-void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame)
+void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame,
+                              bool direction)
 {
     if (!d->setup.cursor)
         return;
@@ -850,29 +935,69 @@ void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bo
         const Eigen::Vector3d local = now.orientation.conjugate() * (world - now.position);
         world = start->second.toWorld(local);
     }
-    const QString bodyAttribute = frameBodyAttribute(d->name, attribute);
-    QString body = bodyAttribute.isEmpty() ? QString() : d->fieldValue(bodyAttribute);
-    if (body.isEmpty())
-        body = d->setup.cursorBody;
-    const bool plain = d->oldStyle && plainNumbersInOldStyle(d->name, attribute);
-    auto local = [&](const QString &id) -> std::optional<Eigen::Vector3d> {
+    auto poseOf = [&](const QString &id) -> const scene::Pose * {
         auto it = d->startPoses.find(s(id));
-        if (it == d->startPoses.end())
-            return std::nullopt;
-        return Eigen::Vector3d(it->second.orientation.conjugate() * (world - it->second.position));
+        return it == d->startPoses.end() ? nullptr : &it->second;
+    };
+    auto bodyOf = [&](const QString &field) {
+        const QString bodyAttribute = frameBodyAttribute(d->name, field);
+        QString body = bodyAttribute.isEmpty() ? QString() : d->fieldValue(bodyAttribute);
+        // A via point's body in its other spelling (ViaPoint0BodyID).
+        if (body.isEmpty() && bodyAttribute.startsWith("ViaPointBody"))
+            body = d->fieldValue("ViaPoint" + bodyAttribute.mid(12) + "BodyID");
+        return body.isEmpty() ? d->setup.cursorBody : body;
+    };
+    const QString body = bodyOf(attribute);
+    const bool plain = d->oldStyle && plainNumbersInOldStyle(d->name, attribute);
+
+    Eigen::Vector3d value = world;
+    if (direction) {
+        // From the element's first point on the same body (a hinge's anchor, a cylinder's
+        // position), read as the parser reads it, to the cursor.
+        std::optional<Eigen::Vector3d> from;
+        for (const Field &f : d->fields) {
+            if (f.description->kind != ValueKind::Point ||
+                frameBodyAttribute(d->name, f.name) != frameBodyAttribute(d->name, attribute))
+                continue;
+            auto tokens = tokenize(s(f.value()));
+            const scene::Pose *frame = nullptr;
+            if (!tokens.empty() && startsWithLetter(tokens[0])) {
+                frame = poseOf(q(tokens[0]));
+                tokens.erase(tokens.begin());
+            } else if (d->oldStyle && plainNumbersInOldStyle(d->name, f.name)) {
+                frame = poseOf(bodyOf(f.name));
+            }
+            std::vector<double> numbers;
+            for (const auto &t : tokens)
+                if (auto n = parseNumber(t))
+                    numbers.push_back(*n);
+            if (numbers.size() == 3) {
+                const Eigen::Vector3d p(numbers[0], numbers[1], numbers[2]);
+                from = frame ? frame->toWorld(p) : p;
+            }
+            break;
+        }
+        if (!from || (world - *from).norm() == 0)
+            return;
+        value = (world - *from).normalized();
+    }
+    // In a body's frame: a point relative to its origin, a direction turned only.
+    auto inFrame = [&](const scene::Pose &pose) -> Eigen::Vector3d {
+        return pose.orientation.conjugate() *
+               (direction ? value : Eigen::Vector3d(value - pose.position));
     };
     QString text;
+    const scene::Pose *pose = poseOf(body);
     if (plain) {
         // Old style: plain numbers in the frame of the element's body.
-        if (auto p = local(body))
-            text = q(formatVector(*p));
+        if (pose)
+            text = q(formatVector(inFrame(*pose)));
         else if (body == "World" || body.isEmpty())
-            text = q(formatVector(world));
-    } else if (bodyFrame && body != "World" && !body.isEmpty()) {
-        if (auto p = local(body))
-            text = body + " " + q(formatVector(*p));
-    } else {
-        text = q(formatVector(world));
+            text = q(formatVector(value));
+    } else if (bodyFrame && pose) {
+        text = body + " " + q(formatVector(inFrame(*pose)));
+    } else if (!bodyFrame) {
+        text = q(formatVector(value));
     }
     if (text.isEmpty())
         return;

@@ -64,7 +64,9 @@ private:
     void buildForm();
     // Parses the text OK would make and lists what the parser says of the element.
     void check();
-    void useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame);
+    // The 3D cursor into a point field, or (direction) the direction from the element's first
+    // point to it into an axis field: in world coordinates, or in the element's body's frame.
+    void useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame, bool direction);
     struct Private;
     std::unique_ptr<Private> d;
 };

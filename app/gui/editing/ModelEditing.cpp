@@ -4,6 +4,7 @@
 
 #include "config/AttributeSchema.h"
 #include "config/ModelReferences.h"
+#include "config/StringGrammar.h"
 #include "config/XmlReader.h"
 
 #include <QAction>
@@ -36,9 +37,15 @@ size_t textHash(const QString &text)
     return size_t(qHash(text));
 }
 
-// The index of the element of this kind and ID (the first), or -1.
+// The index of the element: the one selected when it is still of that kind and ID, else the
+// first of that kind and ID; -1 when there is none.
 int findElement(const XmlDocument &document, const SelectedElement &element)
 {
+    if (element.index >= 0 && size_t(element.index) < document.elements.size()) {
+        const XmlElement &e = document.elements[size_t(element.index)];
+        if (q(e.name) == element.kind && q(elementIdOf(e)) == element.id)
+            return element.index;
+    }
     for (size_t i = 0; i < document.elements.size(); ++i) {
         const XmlElement &e = document.elements[i];
         if (q(e.name) == element.kind && q(elementIdOf(e)) == element.id)
@@ -82,7 +89,8 @@ std::optional<SelectedElement> elementAt(const QString &text, int position)
     for (const XmlElement &e : document.elements)
         if ((e.range.begin <= position && position <= e.range.end) ||
             (e.range.begin >= lineStart && e.range.begin < lineEnd))
-            return SelectedElement{q(e.name), q(elementIdOf(e))};
+            return SelectedElement{q(e.name), q(elementIdOf(e)),
+                                   int(&e - document.elements.data())};
     return std::nullopt;
 }
 
@@ -108,17 +116,26 @@ ModelEditing::ModelEditing(QPlainTextEdit *editor, QWidget *dialogParent, Hooks 
 
 namespace {
 
-// The reader's complaint when the text is not well-formed XML, or empty.
+// The reader's complaint when the text is not well-formed XML, or is not a GAITSYMODE
+// document (empty, another root), or empty when the commands can work on it.
 QString wellFormednessProblem(const QString &text)
 {
     DiagnosticList problems;
     readXmlText(text.toStdString(), "", ParseLimits(), problems);
-    for (const Diagnostic &d : problems.items())
-        if (d.severity == Severity::Error && d.message.find("not well formed") != std::string::npos)
-            return QString("The model text is not well-formed XML (line %1: %2); correct it in "
-                           "the editor first.")
-                .arg(d.location.line)
-                .arg(QString::fromStdString(d.message));
+    for (const Diagnostic &d : problems.items()) {
+        if (d.severity != Severity::Error)
+            continue;
+        const bool xml = d.message.find("not well formed") != std::string::npos;
+        if (!xml && d.message.find("root") == std::string::npos &&
+            d.message.find("empty") == std::string::npos)
+            continue;
+        return QString(xml ? "The model text is not well-formed XML (line %1: %2); correct it "
+                             "in the editor first."
+                           : "The model text is not a GaitSym model (line %1: %2); correct it "
+                             "in the editor first.")
+            .arg(d.location.line)
+            .arg(QString::fromStdString(d.message));
+    }
     return {};
 }
 
@@ -238,7 +255,8 @@ bool ModelEditing::newElement(const QString &kind)
             }
         }
     }
-    makeEdits(edits, dialog.actionName());
+    if (!makeEdits(edits, dialog.actionName(), parsed->text))
+        return false;
     if (m_hooks.select)
         m_hooks.select({kind, dialog.elementId()});
     return true;
@@ -265,7 +283,8 @@ bool ModelEditing::editElement(const SelectedElement &element)
         emit message("Nothing changed in " + element.kind + " " + element.id);
         return false;
     }
-    makeEdits(edits, dialog.actionName());
+    if (!makeEdits(edits, dialog.actionName(), parsed->text))
+        return false;
     return true;
 }
 
@@ -298,7 +317,8 @@ bool ModelEditing::renameElement(const SelectedElement &element)
     for (const TextReplacement &r :
          renameEdits(parsed->document, s(parsed->text), size_t(index), s(id)))
         edits.append({int(r.range.begin), int(r.range.end - r.range.begin), q(r.text)});
-    makeEdits(edits, "Rename " + element.kind + " " + element.id + " to " + id);
+    if (!makeEdits(edits, "Rename " + element.kind + " " + element.id + " to " + id, parsed->text))
+        return false;
     if (m_hooks.select)
         m_hooks.select({element.kind, id});
     return true;
@@ -313,19 +333,27 @@ bool ModelEditing::duplicateElement(const SelectedElement &element)
     if (index < 0)
         return false;
     const XmlElement &e = parsed->document.elements[size_t(index)];
+    if (element.id.isEmpty()) {
+        QMessageBox::information(m_parent, "Duplicate " + element.kind,
+                                 element.kind + " has no ID: a model has one GLOBAL, and a copy "
+                                                "of the others would read as the same settings "
+                                                "again.");
+        return false;
+    }
     const QString id = q(uniqueId(parsed->document, s(element.id)));
     // The element's own text, with its ID replaced.
     QString copy = parsed->text.mid(int(e.range.begin), int(e.range.end - e.range.begin));
     for (const XmlAttribute &a : e.attributes)
-        if (a.name == "ID")
+        if (iequals(a.name, "ID"))
             copy.replace(int(a.valueRange.begin - e.range.begin),
                          int(a.valueRange.end - a.valueRange.begin), xmlAttributeValue(id));
     QString indentation;
     for (qsizetype p = qsizetype(e.range.begin) - 1;
          p >= 0 && (parsed->text[p] == ' ' || parsed->text[p] == '\t'); --p)
         indentation.prepend(parsed->text[p]);
-    makeEdits({{int(e.range.end), 0, "\n" + indentation + copy}},
-              "Duplicate " + element.kind + " " + element.id);
+    if (!makeEdits({{int(e.range.end), 0, "\n" + indentation + copy}},
+                   "Duplicate " + element.kind + " " + element.id, parsed->text))
+        return false;
     if (m_hooks.select)
         m_hooks.select({element.kind, id});
     return true;
@@ -385,7 +413,8 @@ bool ModelEditing::deleteElement(const SelectedElement &element)
             if (!ok)
                 return false;
             for (const IdReference &r : dependents.settings)
-                edits.append({int(r.range.begin), int(r.range.end - r.range.begin), body});
+                edits.append({int(r.range.begin), int(r.range.end - r.range.begin),
+                              xmlAttributeValue(body)});
         } else {
             emit message(settings.join(" and ") + " name no body now: the model cannot run "
                                                   "until a BODY is added and named there");
@@ -403,12 +432,22 @@ bool ModelEditing::deleteElement(const SelectedElement &element)
             begin = qsizetype(e.range.begin);
         edits.append({int(begin), int(e.range.end - begin), QString()});
     }
-    makeEdits(edits, title);
+    if (!makeEdits(edits, title, parsed->text))
+        return false;
     return true;
 }
 
-void ModelEditing::makeEdits(const QList<TextEdit> &edits, const QString &name)
+bool ModelEditing::makeEdits(const QList<TextEdit> &edits, const QString &name,
+                             const QString &basis)
 {
+    // The edits were worked out on `basis`: if the text changed meanwhile (a file opened while
+    // a dialog was up), they would land in the wrong places.
+    if (m_editor->toPlainText() != basis) {
+        QMessageBox::warning(m_parent, name,
+                             "The model text changed while the dialog was open, so nothing was "
+                             "changed; do it again on the text as it is now.");
+        return false;
+    }
     const size_t before = textHash(m_editor->toPlainText());
     applyTextEdits(*m_editor, edits);
     m_steps.push_back({name, before, textHash(m_editor->toPlainText())});
@@ -416,6 +455,7 @@ void ModelEditing::makeEdits(const QList<TextEdit> &edits, const QString &name)
     emit message(name);
     if (m_hooks.apply)
         m_hooks.apply();
+    return true;
 }
 
 QString ModelEditing::undoName() const
@@ -442,6 +482,10 @@ QString ModelEditing::redoName() const
 
 void ModelEditing::updateUndoNames()
 {
+    // A text put in whole (Open, Reload, New) ends the history, and with it the names.
+    QTextDocument *document = m_editor->document();
+    if (!document->isUndoAvailable() && !document->isRedoAvailable())
+        m_steps.clear();
     if (m_undo) {
         const QString name = undoName();
         m_undo->setText(name.isEmpty() ? "&Undo" : "&Undo " + name);

@@ -23,6 +23,7 @@ namespace gaitsym::gui {
 struct SelectedElement {
     QString kind; // "JOINT"
     QString id;
+    int index = -1; // in the reader's list of elements, when known
 };
 
 // The element whose text holds this position (or starts on its line), if any.
@@ -58,8 +59,10 @@ public:
     bool duplicateElement(const SelectedElement &element);
     bool deleteElement(const SelectedElement &element);
 
-    // Makes the edits as one undo step called `name` ("Delete JOINT Knee") and applies them.
-    void makeEdits(const QList<TextEdit> &edits, const QString &name);
+    // Makes the edits, worked out on the text `basis`, as one undo step called `name` ("Delete
+    // JOINT Knee") and applies them; refused (false, and the user told) when the editor's
+    // text is no longer `basis`.
+    bool makeEdits(const QList<TextEdit> &edits, const QString &name, const QString &basis);
     // The names the Undo and Redo actions have now (empty when there is nothing to do).
     QString undoName() const;
     QString redoName() const;

@@ -138,6 +138,8 @@ QString xmlAttributeValue(const QString &value)
             out += "&gt;";
         else if (c == '"')
             out += "&quot;";
+        else if (c == '\'')
+            out += "&apos;";
         else
             out += c;
     }
