@@ -388,32 +388,6 @@ void Context::referencesOf(size_t elementIndex, std::vector<IdReference> &out) c
     }
 }
 
-std::string escapeXml(const std::string &text)
-{
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '>':
-            out += "&gt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        case '\'':
-            out += "&apos;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
 
 // The UTF-16 offset of a 1-based line and column.
 std::int64_t offsetOf(const QString &text, const SourceLocation &where)
@@ -541,7 +515,7 @@ std::vector<TextReplacement> renameEdits(const XmlDocument &doc, const std::stri
         if (resolve(context.index, r) == element)
             places.push_back(std::move(r));
 
-    const std::string escaped = escapeXml(newId);
+    const std::string escaped = escapeXmlAttribute(newId);
     std::vector<TextReplacement> edits;
     // Where a value's raw extents are unknown, the whole value is written anew, once.
     std::map<std::pair<size_t, size_t>, std::vector<int>> wholeValues;
@@ -559,7 +533,7 @@ std::vector<TextReplacement> renameEdits(const XmlDocument &doc, const std::stri
         for (int t : tokens)
             value.replace(spans[size_t(t)].begin, spans[size_t(t)].end - spans[size_t(t)].begin,
                           QString::fromStdString(newId));
-        edits.push_back({a.valueRange, escapeXml(value.toStdString())});
+        edits.push_back({a.valueRange, escapeXmlAttribute(value.toStdString())});
     }
     std::sort(edits.begin(), edits.end(), [](const TextReplacement &a, const TextReplacement &b) {
         return a.range.begin < b.range.begin;

@@ -337,4 +337,31 @@ XmlDocument readXmlFile(const std::string &path, const ParseLimits &limits,
                        diagnostics);
 }
 
+std::string escapeXmlAttribute(const std::string &text)
+{
+    std::string out;
+    for (char c : text) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&apos;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
 } // namespace gaitsym

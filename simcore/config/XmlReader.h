@@ -63,4 +63,7 @@ XmlDocument readXmlText(const std::string &text, const std::string &fileName,
 XmlDocument readXmlFile(const std::string &path, const ParseLimits &limits,
                         DiagnosticList &diagnostics);
 
+// `text` as an attribute value between quotes of either kind: & < > " and ' escaped.
+std::string escapeXmlAttribute(const std::string &text);
+
 } // namespace gaitsym

@@ -311,26 +311,6 @@ void apply(Model &model, Instructions &in)
     }
 }
 
-std::string escape(const std::string &value)
-{
-    std::string out;
-    for (char c : value) {
-        switch (c) {
-        case '&':
-            out += "&amp;";
-            break;
-        case '<':
-            out += "&lt;";
-            break;
-        case '"':
-            out += "&quot;";
-            break;
-        default:
-            out += c;
-        }
-    }
-    return out;
-}
 
 } // namespace
 
@@ -351,7 +331,7 @@ std::string mutatedModel(const std::uint8_t *data, std::size_t size)
     for (const Element &e : model) {
         text += "<" + e.name;
         for (const Attribute &a : e.attributes)
-            text += " " + a.name + "=\"" + escape(a.value) + "\"";
+            text += " " + a.name + "=\"" + escapeXmlAttribute(a.value) + "\"";
         text += "/>\n";
     }
     return text + "</GAITSYMODE>\n";

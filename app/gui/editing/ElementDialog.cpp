@@ -35,14 +35,6 @@ namespace gaitsym::gui {
 
 namespace {
 
-QString q(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
-std::string s(const QString &text)
-{
-    return text.toStdString();
-}
 
 bool startsWithLetter(const std::string &token)
 {

@@ -23,14 +23,6 @@ namespace gaitsym::gui {
 
 namespace {
 
-QString q(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
-std::string s(const QString &text)
-{
-    return text.toStdString();
-}
 
 size_t textHash(const QString &text)
 {

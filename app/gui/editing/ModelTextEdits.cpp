@@ -1,6 +1,8 @@
 // ModelTextEdits: the text of an edit, found with Qt's XML reader, and its one undo step.
 #include "ModelTextEdits.h"
 
+#include "config/XmlReader.h"
+
 #include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QTextCursor>
@@ -127,23 +129,7 @@ QString editedText(QString text, QList<TextEdit> edits)
 
 QString xmlAttributeValue(const QString &value)
 {
-    QString out;
-    out.reserve(value.size());
-    for (const QChar c : value) {
-        if (c == '&')
-            out += "&amp;";
-        else if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '"')
-            out += "&quot;";
-        else if (c == '\'')
-            out += "&apos;";
-        else
-            out += c;
-    }
-    return out;
+    return QString::fromStdString(escapeXmlAttribute(value.toStdString()));
 }
 
 QString elementText(const QString &name, const AttributeList &attributes)

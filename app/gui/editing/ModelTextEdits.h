@@ -9,10 +9,15 @@
 #include <QString>
 
 #include <optional>
+#include <string>
 
 class QPlainTextEdit;
 
 namespace gaitsym::gui {
+
+// Between the simcore's UTF-8 strings and Qt's.
+inline QString q(const std::string &text) { return QString::fromStdString(text); }
+inline std::string s(const QString &text) { return text.toStdString(); }
 
 // Replace `length` characters at `position` with `text`.
 struct TextEdit {
