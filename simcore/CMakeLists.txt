@@ -68,6 +68,16 @@ target_link_libraries(simcore PUBLIC Qt6::Core Eigen3::Eigen PkgConfig::ODE ${CM
 set_source_files_properties(io/RuntimeModule.cpp PROPERTIES
     COMPILE_DEFINITIONS "GAITSYM_MODULE_DIR=\"${GAITSYM_MODULE_DIR}\"")
 
+# simcore_batch: genome templates (GaitSym 2014's smart substitution), genome and population
+# files; later the batch evaluation. It builds on simcore, and nothing in simcore depends on it.
+add_library(simcore_batch STATIC
+    batch/CNumber.cpp
+    batch/Expression.cpp
+    batch/GenomeFile.cpp
+    batch/GenomeTemplate.cpp
+)
+target_link_libraries(simcore_batch PUBLIC simcore)
+
 # Mesh reading with assimp. simcore reads meshes through MeshReader.h: the command line loads the
 # reader from the run-time module libgaitsym-mesh.so when a model first needs one; the desktop
 # application, the tests, the fuzzers and the benchmarks link simcore_meshes, which installs the

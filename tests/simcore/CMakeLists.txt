@@ -17,11 +17,14 @@ add_executable(tst_simcore
     tst_plausibility.cpp
     tst_attributeschema.cpp
     tst_references.cpp
+    tst_expression.cpp
+    tst_genometemplate.cpp
+    tst_genomefile.cpp
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
 target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/tests/common)
-target_link_libraries(tst_simcore PRIVATE simcore_meshes Qt6::Test)
+target_link_libraries(tst_simcore PRIVATE simcore_batch simcore_meshes Qt6::Test)
 target_compile_definitions(tst_simcore PRIVATE GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}")
 add_test(NAME simcore COMMAND tst_simcore)
 set_tests_properties(simcore PROPERTIES LABELS "unit")
