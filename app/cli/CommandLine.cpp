@@ -87,12 +87,16 @@ std::string debugLevelTable()
 std::string helpText()
 {
     return R"(Usage: gaitsym [options] [MODEL.xml]
+       gaitsym -m TEMPLATE.xml -c GENOME.txt [options]
 Runs a GaitSym model (a GAITSYMODE XML file) and prints its score. The model is given with -c
-or as a plain argument. The words batch, optimise and optimize as the first argument are kept
+or as a plain argument; a genome template is filled in from a genome file first. The words batch, optimise and optimize as the first argument are kept
 for subcommands; give a model file of such a name as -c batch or ./batch.
 
 Options kept from GaitSym 2014:
-  -c,  --config FILE                 the model file (default: the bundled example)
+  -c,  --config FILE                 the model file (default: the bundled example); with -m,
+                                     the genome file
+  -m,  --ModelConfigFile FILE        a genome template: its [[expressions]] are filled in
+                                     from the genome file given with -c (docs/batch.md)
   -s,  --score FILE                  write the score as one little-endian 8-byte double
   -g,  --graphicsRoot DIR            folder searched first for mesh files
   -d,  --debug N|NAME                debug output on stderr (see the table below)
@@ -139,6 +143,8 @@ Options new in this version:
                             OutputModelStateFilename, OutputKinematicsFile) outside the
                             output folder: absolute, through .. or through symbolic links.
                             Without it such a model is refused before it runs
+  --genome FILE             fill in the genome template given with -c from this genome
+                            file (the same as -m TEMPLATE -c FILE; docs/batch.md)
   --continue-time           start at the model state's STATE SimulationTime
   --summary FILE.json       write a machine-readable summary of the run
   --max-file-size BYTES     largest model file read (default 268435456)
@@ -213,6 +219,7 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
     };
 
     std::string cameraOption; // the last camera or frame-size option given
+    std::string templateFile; // -m: then -c is the genome, as in GaitSym 2014
     // A first argument that is exactly a subcommand word is a subcommand.
     if (!args.empty() && (args[0] == "batch" || args[0] == "optimise" || args[0] == "optimize"))
         return fail("gaitsym " + args[0] +
@@ -326,8 +333,13 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
                 return fail(a + " needs a file name");
             o.summaryFile = value;
         } else if (is("-m", "--ModelConfigFile")) {
-            return fail(a + ": genome templates (smart substitution) are not available in this "
-                            "version yet");
+            if (!take("file"))
+                return fail(a + " needs a genome template file name");
+            templateFile = value;
+        } else if (a == "--genome") {
+            if (!take("file"))
+                return fail(a + " needs a genome file name");
+            o.genomeFile = value;
         } else if (is("-w", "--windowSize")) {
             if (i + 2 >= args.size())
                 return fail(a + " needs a width and a height");
@@ -501,6 +513,19 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
         } else {
             return fail("unrecognised option \"" + a + "\"; try 'gaitsym --help'");
         }
+    }
+    // GaitSym 2014's form, -m TEMPLATE -c GENOME, is read as -c TEMPLATE --genome GENOME.
+    if (!templateFile.empty()) {
+        if (!o.genomeFile.empty())
+            return fail("give the genome either as -m TEMPLATE -c GENOME (GaitSym 2014's form) "
+                        "or as -c TEMPLATE --genome GENOME, not both");
+        if (o.configFile.empty())
+            return fail("-m names a genome template; give the genome file with -c GENOME, as "
+                        "GaitSym 2014's scripts do (gaitsym -m template.xml -c genome.txt)");
+        o.genomeFile = o.configFile;
+        o.configFile = templateFile;
+    } else if (!o.genomeFile.empty() && o.configFile.empty()) {
+        return fail("--genome needs the genome template as -c TEMPLATE");
     }
     if (!cameraOption.empty() && !o.frames.wanted())
         result.warnings.push_back(cameraOption + " places the camera of --frames, --snapshot and "

@@ -24,7 +24,8 @@ enum class DebugLevel {
 };
 
 struct CommandLineOptions {
-    std::string configFile; // empty: the bundled example
+    std::string configFile; // empty: the bundled example; with a genome, the template
+    std::string genomeFile; // -m TEMPLATE -c GENOME, or -c TEMPLATE --genome GENOME
     std::string scoreFile;
     std::string graphicsRoot;
     std::optional<double> sanityTolerance; // --sanity-tolerance

@@ -2,6 +2,8 @@
 #include "CommandLine.h"
 #include "FrameOutput.h"
 
+#include "batch/GenomeFile.h"
+#include "batch/GenomeTemplate.h"
 #include "config/ModelDescription.h"
 #include "config/StringGrammar.h"
 #include "io/KinematicsFile.h"
@@ -85,14 +87,34 @@ QJsonValue jsonNumber(double v)
 
 // The run summary as JSON, so that a number in a paper can be traced to the run that made it.
 // Qt writes an object's keys in sorted order and numbers in their shortest exact form.
-bool writeSummary(const std::string &path, const Simulation &sim, const std::string &modelPath,
-                  const std::vector<std::string> &arguments, double score,
-                  const std::string &reason, std::string &message)
+QByteArray fileSha256(const std::string &path)
 {
-    QFile model(QString::fromStdString(modelPath));
-    QByteArray digest;
-    if (model.open(QIODevice::ReadOnly))
-        digest = QCryptographicHash::hash(model.readAll(), QCryptographicHash::Sha256).toHex();
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    return QCryptographicHash::hash(file.readAll(), QCryptographicHash::Sha256).toHex();
+}
+
+// The genome a template was filled in from, for the summary (null without one).
+QJsonValue genomeSummary(const std::string &path, const Genome *genome)
+{
+    if (!genome)
+        return QJsonValue::Null;
+    QJsonArray values;
+    for (double v : genome->values)
+        values.append(jsonNumber(v));
+    return QJsonObject{
+        {"path", QFileInfo(QString::fromStdString(path)).absoluteFilePath()},
+        {"sha256", QString::fromLatin1(fileSha256(path))},
+        {"type", genome->type},
+        {"values", values}};
+}
+
+bool writeSummary(const std::string &path, const Simulation &sim, const std::string &modelPath,
+                  const QJsonValue &genome, const std::vector<std::string> &arguments,
+                  double score, const std::string &reason, std::string &message)
+{
+    const QByteArray digest = fileSha256(modelPath);
     QString commandLine = "gaitsym";
     for (const auto &a : arguments)
         commandLine += " " + QString::fromStdString(a);
@@ -110,7 +132,7 @@ bool writeSummary(const std::string &path, const Simulation &sim, const std::str
         {"model_path", QFileInfo(QString::fromStdString(modelPath)).absoluteFilePath()},
         {"model_sha256", QString::fromLatin1(digest)},
         {"command_line", commandLine},
-        {"genome", QJsonValue::Null},
+        {"genome", genome},
         {"corrections", corrections},
         {"score", jsonNumber(score)},
         {"end_reason", QString::fromStdString(reason)},
@@ -267,7 +289,35 @@ int main(int argc, char **argv)
     parseOptions.graphicsRoot = o.graphicsRoot;
     parseOptions.sanityTolerance = o.sanityTolerance;
     parseOptions.corrections = o.corrections;
-    ModelDescription model = parseModelFile(o.configFile, parseOptions);
+    // A genome template is filled in from its genome, then read as the model; the model's
+    // diagnostics are located in the template.
+    ModelDescription model;
+    std::optional<Genome> genome;
+    GenomeTemplate genomeTemplate;
+    Substitution substitution;
+    // Later diagnostics (plausibility, outputs, build) moved from the filled-in text to the
+    // template.
+    auto located = [&](const DiagnosticList &d) {
+        return genome ? genomeTemplate.relocated(substitution, d) : d;
+    };
+    if (!o.genomeFile.empty()) {
+        DiagnosticList inputs;
+        genomeTemplate = GenomeTemplate::readFile(o.configFile, o.limits, inputs);
+        genome = readGenomeFile(o.genomeFile, inputs);
+        if (o.strict)
+            inputs.promoteWarnings();
+        std::cerr << inputs.formatAll();
+        if (inputs.hasErrors()) {
+            std::cerr << "gaitsym: " << o.configFile << " with " << o.genomeFile << ": "
+                      << inputs.errorCount()
+                      << " error(s) in the genome template or the genome; the model was not "
+                         "run\n";
+            return 1;
+        }
+        model = genomeTemplate.parseModel(genome->values, parseOptions, &substitution);
+    } else {
+        model = parseModelFile(o.configFile, parseOptions);
+    }
     if (has(int(DebugLevel::Xml)))
         printXmlTrace(model);
     // The plausibility checks run in --check only: a plain run pays nothing for them.
@@ -276,7 +326,11 @@ int main(int argc, char **argv)
         inputs.ignored = o.ignoredWarnings;
         inputs.graphicsRoot = o.graphicsRoot;
         inputs.meshLimits = o.meshLimits;
-        checkPlausibility(model, o.plausibility, inputs, model.diagnostics);
+        DiagnosticList plausibility;
+        checkPlausibility(model, o.plausibility, inputs, plausibility);
+        const DiagnosticList relocated = located(plausibility);
+        for (const auto &d : relocated.items())
+            model.diagnostics.add(d);
     }
     if (o.strict)
         model.diagnostics.promoteWarnings();
@@ -313,7 +367,7 @@ int main(int argc, char **argv)
     simOptions.allowModelPaths = o.allowModelPaths;
     // A model that names files outside the output folder is refused before any file or folder
     // is made.
-    const DiagnosticList outputs = modelOutputDiagnostics(model, simOptions);
+    const DiagnosticList outputs = located(modelOutputDiagnostics(model, simOptions));
     if (outputs.hasErrors()) {
         std::cerr << outputs.formatAll() << "gaitsym: " << o.configFile
                   << ": the model names files to write outside the output folder; it was not "
@@ -331,7 +385,7 @@ int main(int argc, char **argv)
     try {
         sim = std::make_unique<Simulation>(model, simOptions);
     } catch (const ModelError &e) {
-        std::cerr << e.diagnostics().formatAll();
+        std::cerr << located(e.diagnostics()).formatAll();
         return 1;
     } catch (const std::exception &e) {
         std::cerr << "gaitsym: error: the model could not be built: " << e.what() << "\n";
@@ -452,7 +506,9 @@ int main(int argc, char **argv)
         if (!o.outputDirectory.empty() && path[0] != '/')
             path = o.outputDirectory + "/" + path;
         std::string message;
-        if (!writeSummary(path, *sim, o.configFile, arguments, score, reason, message)) {
+        if (!writeSummary(path, *sim, o.configFile,
+                          genomeSummary(o.genomeFile, genome ? &*genome : nullptr), arguments,
+                          score, reason, message)) {
             std::cerr << "gaitsym: error: cannot write the summary " << path << ": " << message
                       << "\n";
             scoreOk = false;

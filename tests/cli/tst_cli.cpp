@@ -230,7 +230,7 @@ private slots:
         QCOMPARE(runGaitsym({"--no-such-option"}).exitCode, 1);
         const Run genome = runGaitsym({"-m", "template.xml"});
         QCOMPARE(genome.exitCode, 1);
-        QVERIFY(genome.err.contains("genome templates"));
+        QVERIFY(genome.err.contains("give the genome file with -c GENOME"));
         const Run missing = runGaitsym({"-c"});
         QCOMPARE(missing.exitCode, 1);
         QVERIFY(missing.err.contains("-c needs a model file name"));
