@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "construction/MeshImport.h"
 #include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
 #include "editing/ModelTextEdits.h"
@@ -244,6 +245,8 @@ void MainWindow::buildModelMenu()
     m_modelMenu = menuBar()->addMenu("&Model");
     // New Element ▸ …, Edit, Rename, Duplicate and Delete.
     m_modelEditing->addActions(m_modelMenu);
+    m_modelMenu->addSeparator();
+    m_meshImport->addAction(m_modelMenu);
     m_modelMenu->addSeparator();
     // Show or hide the selected element in the viewport: a view setting, not an edit.
     m_visibleAction = m_modelMenu->addAction("&Visible");
@@ -1048,22 +1051,53 @@ QString MainWindow::aboutText() const
 
 void MainWindow::newFromGeometryDialog()
 {
+    // The question about unsaved text comes first, as File ▸ New asks it.
+    if (!m_document->maybeReplace("A new model from geometry"))
+        return;
     const QStringList files = fileNamePrompts().openFileNames(
         this, "New model from meshes", QString(), "Meshes (*.obj *.stl *.ply);;All (*)");
     if (!files.isEmpty())
-        newFromGeometry(files);
+        newFromGeometryAsked(files);
+}
+
+void MainWindow::newFromGeometry(const QStringList &meshFiles)
+{
+    if (!meshFiles.isEmpty() && m_document->maybeReplace("A new model from geometry"))
+        newFromGeometryAsked(meshFiles);
+}
+
+void MainWindow::newFromGeometryAsked(const QStringList &meshFiles)
+{
+    // The meshes are read and the import's choices made before the text is replaced, so that
+    // cancelling leaves everything as it was.
+    const auto plan = m_meshImport->prepare(meshFiles, "a new model");
+    if (!plan)
+        return;
+    // Named after the first mesh, as GaitSym 2014 named it; its earlier model of that name in
+    // the new models' folder is replaced.
+    if (!startNewModel(QFileInfo(meshFiles[0]).completeBaseName(), true, "New from Geometry"))
+        return;
+    if (!m_meshImport->importPlan(*plan))
+        applyEditor();
 }
 
 void MainWindow::newModel()
 {
     if (!m_document->maybeReplace("A new model"))
         return;
-    // The settings of New from Geometry's template, new-style inputs (bare numbers are world
-    // coordinates) and today's corrections by name. The first BODY made becomes the
-    // DistanceTravelledBodyID and the TrackBodyID.
+    if (startNewModel("Untitled", false, "File > New"))
+        applyEditor();
+}
+
+bool MainWindow::startNewModel(const QString &name, bool replaceFile, const QString &madeBy)
+{
+    // The settings of GaitSym 2014's New from Geometry template, new-style inputs (bare numbers
+    // are world coordinates) and today's corrections by name, so that one added later does not
+    // change the model. The first BODY made becomes the DistanceTravelledBodyID and the
+    // TrackBodyID.
     const QString text =
         QString(R"xml(<?xml version="1.0"?>
-<!-- A new model made with GaitSym's File > New. -->
+<!-- A new model made with GaitSym's %2. -->
 <GAITSYMODE>
   <IOCONTROL OldStyleInputs="false"/>
   <GLOBAL AllowInternalCollisions="false" BMR="0" CFM="1e-10" ContactMaxCorrectingVel="100"
@@ -1073,22 +1107,24 @@ void MainWindow::newModel()
   <ENVIRONMENT Plane="0 0 1 0"/>
 </GAITSYMODE>
 )xml")
-            .arg(QString::fromStdString(CorrectionSet::all().text()));
+            .arg(QString::fromStdString(CorrectionSet::all().text()), madeBy);
+    // Like GaitSym 2014, the model is not saved for the user: it lives in a temporary folder
+    // until File ▸ Save As writes it where the user wants it.
     if (m_newModelFolder.isEmpty() || !QFileInfo(m_newModelFolder).isDir()) {
         QTemporaryDir dir(QDir::tempPath() + "/gaitsym-new-XXXXXX");
         dir.setAutoRemove(false);
         m_newModelFolder = dir.path();
     }
-    QString path = m_newModelFolder + "/Untitled.xml";
-    for (int n = 2; QFileInfo::exists(path); ++n)
-        path = m_newModelFolder + QString("/Untitled%1.xml").arg(n);
+    QString path = m_newModelFolder + "/" + name + ".xml";
+    for (int n = 2; !replaceFile && QFileInfo::exists(path); ++n)
+        path = m_newModelFolder + QString("/%1%2.xml").arg(name).arg(n);
     QSaveFile out(path);
     if (!out.open(QIODevice::WriteOnly) || out.write(text.toUtf8()) < 0 || !out.commit()) {
-        QMessageBox::warning(this, "New", "Cannot write " + path);
-        return;
+        QMessageBox::warning(this, madeBy, "Cannot write " + path);
+        return false;
     }
     if (!m_document->load(path))
-        return;
+        return false;
     m_document->setTemporary(true);
     m_file = QFileInfo(path).absoluteFilePath();
     m_banner->hide();
@@ -1101,7 +1137,7 @@ void MainWindow::newModel()
     chooseFollow({}, QString());
     m_needsFraming = true;
     updateTitle();
-    applyEditor();
+    return true;
 }
 
 void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
@@ -1137,53 +1173,12 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     m_modelEditing->setUndoActions(undo, redo);
     connect(m_modelEditing, &ModelEditing::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
-}
-
-void MainWindow::newFromGeometry(const QStringList &meshFiles)
-{
-    if (meshFiles.isEmpty() || !m_document->maybeReplace("A new model from geometry"))
-        return;
-    QString bodies;
-    for (int i = 0; i < meshFiles.size(); ++i)
-        bodies +=
-            QString(R"xml(  <BODY ID="Body%1" Mass="1" MOI="1 1 1 0 0 0" Position="World 0 0 0"
-        Quaternion="World 1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"
-        GraphicFile="%2" Scale="1.0" Offset="0 0 0" Density="-1" Clockwise="false"/>
-)xml")
-                .arg(i)
-                .arg(QFileInfo(meshFiles[i]).absoluteFilePath().toHtmlEscaped());
-    const QString text = QString(R"xml(<?xml version="1.0"?>
-<!-- A new model made from meshes by GaitSym's New from Geometry. -->
-<GAITSYMODE>
-  <STATE SimulationTime="0"/>
-  <IOCONTROL OldStyleInputs="false" SanityCheckAxis="Y" SanityCheckLeft="" SanityCheckRight=""/>
-  <GLOBAL AllowInternalCollisions="false" BMR="0" CFM="1e-10" ContactMaxCorrectingVel="100"
-          ContactSurfaceLayer="0.001" DistanceTravelledBodyID="Body0" ERP="0.2"
-          FitnessType="DistanceTravelled" GravityVector="0.0 0.0 -9.81"
-          IntegrationStepSize="1e-4" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
-          TimeLimit="3" Corrections="%2"/>
-  <INTERFACE TrackBodyID="Body0"/>
-  <ENVIRONMENT Plane="0 0 1 0"/>
-%1</GAITSYMODE>
-)xml")
-                             // Today's corrections by name, so one added later does not change
-                             // the model.
-                             .arg(bodies, QString::fromStdString(CorrectionSet::all().text()));
-    // Like GaitSym 2014, the model is not saved for the user: it lives in a temporary folder
-    // until File ▸ Save As writes it where the user wants it.
-    if (m_newModelFolder.isEmpty() || !QFileInfo(m_newModelFolder).isDir()) {
-        QTemporaryDir dir(QDir::tempPath() + "/gaitsym-new-XXXXXX");
-        dir.setAutoRemove(false);
-        m_newModelFolder = dir.path();
-    }
-    const QString path =
-        m_newModelFolder + "/" + QFileInfo(meshFiles[0]).completeBaseName() + ".xml";
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly) || out.write(text.toUtf8()) < 0 || !out.commit()) {
-        QMessageBox::warning(this, "New from Geometry", "Cannot write " + path);
-        return;
-    }
-    startLoad(path, LoadKind::Open);
+    MeshImport::Hooks importHooks;
+    importHooks.modelFile = [this] { return m_document->path(); };
+    importHooks.graphicsRoot = [this] { return m_preferences.graphicsPath; };
+    m_meshImport = new MeshImport(m_modelEditing, m_editor, this, importHooks);
+    connect(m_meshImport, &MeshImport::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
 }
 
 QString MainWindow::saveModelState(const QString &path, bool world)

@@ -29,6 +29,7 @@ namespace gaitsym::gui {
 
 class EditorPanel;
 class ElementTree;
+class MeshImport;
 class ModelEditing;
 class PlotDock;
 class ViewControl;
@@ -65,14 +66,15 @@ public:
     int recordedFrames() const { return m_recordedFrames; }
     const Preferences &preferences() const { return m_preferences; }
 
-    // A new model with one body per mesh file, a floor and GaitSym 2014's template GLOBAL
-    // values (behaviour notes 5.7), written to a temporary file and opened (after asking, when
-    // the editor has unsaved changes).
+    // New from Geometry: after asking, when the editor has unsaved changes, File ▸ New's model
+    // (named after the first mesh) with the meshes imported as bodies (Model ▸ Import Meshes as
+    // Bodies…, its dialog's choices and all), as one undo step after the new text.
     void newFromGeometry(const QStringList &meshFiles);
     // File ▸ New: an untitled model of GLOBAL, ENVIRONMENT (a floor) and IOCONTROL, built up
     // through the Model menu; Save asks where it goes (after asking about unsaved text).
     void newModel();
     ModelEditing *modelEditing() const { return m_modelEditing; }
+    MeshImport *meshImport() const { return m_meshImport; }
     // Writes the model state; returns the error, or an empty string.
     QString saveModelState(const QString &path, bool world);
     // The viewport's picture as PNG (temporary file, then renamed).
@@ -159,6 +161,12 @@ private:
     void fileChangedOnDisk(const QString &path);
     void openDialog();
     void newFromGeometryDialog();
+    // New from Geometry once the user was asked about unsaved text.
+    void newFromGeometryAsked(const QStringList &meshFiles);
+    // File ▸ New's model in the new models' folder as <name>.xml (replacing a file of that name,
+    // or numbered on: Untitled2.xml), in the editor and not yet applied; `madeBy` names the
+    // command in its comment. False (the user told) when it cannot be written.
+    bool startNewModel(const QString &name, bool replaceFile, const QString &madeBy);
     void saveModelStateDialog(bool world);
     void snapshotAction();
     void recordToggled(bool on);
@@ -212,6 +220,7 @@ private:
     QString m_dumpFolder; // Output Selection's folder (empty: the model file's folder)
     QString m_newModelFolder;
     ModelEditing *m_modelEditing = nullptr;
+    MeshImport *m_meshImport = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;
     // ModelEditing's commands, and the Undo and Redo named after their steps.

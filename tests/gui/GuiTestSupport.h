@@ -8,11 +8,14 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDialog>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QInputDialog>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QTest>
 #include <QTimer>
 
@@ -72,6 +75,31 @@ inline std::shared_ptr<bool> whenModal(std::function<void(QWidget *)> answer)
     return answered;
 }
 
+// When the next modal dialog with this object name opens (within 20 s), `answer` gets it; other
+// modal widgets (a question before it) are left to their own answers.
+inline std::shared_ptr<bool> whenModalNamed(const QString &objectName,
+                                            std::function<void(QWidget *)> answer)
+{
+    auto answered = std::make_shared<bool>(false);
+    auto *timer = new QTimer(qApp);
+    auto tries = std::make_shared<int>(0);
+    timer->setInterval(20);
+    QObject::connect(timer, &QTimer::timeout, qApp, [timer, objectName, answer, answered, tries] {
+        QWidget *modal = QApplication::activeModalWidget();
+        if (modal && modal->objectName() == objectName) {
+            timer->stop();
+            timer->deleteLater();
+            *answered = true;
+            answer(modal);
+        } else if (++*tries > 1000) {
+            timer->stop();
+            timer->deleteLater();
+        }
+    });
+    timer->start();
+    return answered;
+}
+
 // Answers the next question box by clicking one of its buttons; `text` gets the question.
 inline std::shared_ptr<bool> answerQuestion(QMessageBox::StandardButton button,
                                             QString *text = nullptr)
@@ -88,6 +116,30 @@ inline std::shared_ptr<bool> answerQuestion(QMessageBox::StandardButton button,
             QTest::mouseClick(b, Qt::LeftButton);
         else
             box->reject();
+    });
+}
+
+// Answers the next mesh import dialog (Model ▸ Import Meshes as Bodies…, New from Geometry) as
+// a user does: `density` typed in (0: the dialog's own), the form clicked ("ExplicitValues" or
+// "DensityAttribute"; empty: as it is), then Import.
+inline std::shared_ptr<bool> answerMeshImport(double density = 0, const QString &form = QString())
+{
+    return whenModalNamed("MeshImportDialog", [density, form](QWidget *modal) {
+        if (density > 0)
+            if (auto *spin = modal->findChild<QDoubleSpinBox *>("Density")) {
+                spin->setFocus();
+                QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+                QTest::keyClicks(spin, QString::number(density, 'g', 10));
+                QTest::keyClick(spin, Qt::Key_Tab);
+            }
+        if (!form.isEmpty())
+            if (auto *button = modal->findChild<QAbstractButton *>(form))
+                QTest::mouseClick(button, Qt::LeftButton);
+        if (auto *box = modal->findChild<QDialogButtonBox *>())
+            if (QAbstractButton *ok = box->button(QDialogButtonBox::Ok))
+                QTest::mouseClick(ok, Qt::LeftButton);
+        if (modal->isVisible())
+            static_cast<QDialog *>(modal)->reject();
     });
 }
 

@@ -462,10 +462,14 @@ private slots:
         const FileNamePrompts real = fileNamePrompts();
         fileNamePrompts().openFileNames = [meshes](QWidget *, const QString &, const QString &,
                                                    const QString &) { return meshes; };
+        // The import's dialog, as it comes.
+        auto imported = answerMeshImport();
         QVERIFY(trigger(w, "New from Geometry…"));
         fileNamePrompts() = real;
+        QVERIFY(*imported);
         QVERIFY(QTest::qWaitFor([&] { return w.loadsCompleted() > loads; }, 20000));
-        QCOMPARE(w.modelInfo().bodies, QStringList({"Body0", "Body1"}));
+        // Each body named after its mesh.
+        QCOMPARE(w.modelInfo().bodies, QStringList({"left", "right"}));
         QVERIFY(w.viewport()->currentScene()->bodies.at(0).mesh);
         QVERIFY(w.currentFile().endsWith("/left.xml"));
         // The model names today's corrections one by one; the status window says so.
@@ -479,6 +483,7 @@ private slots:
                  qPrintable(w.statusList()->item(0)->text()));
         QVERIFY(trigger(w, "Step Frame"));
         QVERIFY(waitForSteps(w, 100));
+        answerQuestion(QMessageBox::Discard); // the imported bodies are not saved
         QVERIFY(openAndWait(w, kExample));
     }
 
@@ -825,6 +830,7 @@ int runWindowTests(int argc, char **argv);  // tst_window.cpp
 int runEditingTests(int argc, char **argv); // tst_editing.cpp
 int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
 int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
+int runConstructionTests(int argc, char **argv); // tst_construction.cpp
 
 int main(int argc, char **argv)
 {
@@ -852,6 +858,8 @@ int main(int argc, char **argv)
         result |= runElementTreeTests(argc, argv);
     if (wanted("TestModelBuilding"))
         result |= runModelBuildingTests(argc, argv);
+    if (wanted("TestConstruction"))
+        result |= runConstructionTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;

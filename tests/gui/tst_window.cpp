@@ -56,8 +56,8 @@ const char *kThreeBodies = R"xml(<?xml version="1.0"?>
 </GAITSYMODE>
 )xml";
 
-// A tetrahedron mesh whose bounds are (1.9, 2.9, 0.9) to (2.1, 3.1, 1.1): far from the origin,
-// where New from Geometry puts its bodies.
+// A tetrahedron mesh whose bounds are (1.9, 2.9, 0.9) to (2.1, 3.1, 1.1): far from the origin
+// (New from Geometry lowers it onto the floor: (1.9, 2.9, 0) to (2.1, 3.1, 0.2)).
 QString writeFarMesh(const QString &folder)
 {
     const QString path = folder + "/far.obj";
@@ -448,14 +448,20 @@ private slots:
         QCOMPARE(w.document()->path(), QFileInfo(model).absoluteFilePath());
 
         asked = answerQuestion(QMessageBox::Discard);
+        // New from Geometry's import dialog comes after the question.
+        if (path == "New from Geometry")
+            answerMeshImport();
         QVERIFY(replace());
         QVERIFY(QTest::qWaitFor([&] { return w.editor()->toPlainText().contains(replacement); },
                                 20000));
         QVERIFY(*asked);
         QVERIFY(!w.editor()->toPlainText().contains(kTyped));
-        QVERIFY(!w.document()->isModified());
+        // New from Geometry's bodies are an import into File ▸ New's model: an edit not saved.
+        QCOMPARE(w.document()->isModified(), path == "New from Geometry");
         QVERIFY(!readFile(model).contains(kTyped.toUtf8()));
         QTest::qWait(200);
+        if (w.document()->isModified())
+            answerQuestion(QMessageBox::Discard);
         QVERIFY(openAndWait(w, kExample));
     }
 
@@ -603,6 +609,7 @@ private slots:
         const QString mesh = writeFarMesh(dir.path());
         fileNamePrompts().openFileNames = [mesh](QWidget *, const QString &, const QString &,
                                                  const QString &) { return QStringList{mesh}; };
+        answerMeshImport();
         QVERIFY(triggerAndWaitForLoad(w, "New from Geometry…"));
         const QString temporary = w.document()->path();
         QVERIFY(temporary.endsWith("/far.xml"));
@@ -644,6 +651,7 @@ private slots:
         const QString mesh = writeFarMesh(dir.path());
         fileNamePrompts().openFileNames = [mesh](QWidget *, const QString &, const QString &,
                                                  const QString &) { return QStringList{mesh}; };
+        answerMeshImport();
         QVERIFY(triggerAndWaitForLoad(w, "New from Geometry…"));
         QVERIFY(QTest::qWaitFor(
             [&] {
@@ -655,7 +663,8 @@ private slots:
         c.target = {0, 0, 0};
         c.distance = 20;
         QVERIFY(trigger(w, "Frame the Model"));
-        const Eigen::Vector3d centre(2, 3, 1);
+        // The centre of the mesh's box, lowered with it onto the floor (by 0.9 m).
+        const Eigen::Vector3d centre(2, 3, 0.1);
         QVERIFY2(
             (c.target - centre).norm() < 1e-6,
             qPrintable(QString("%1 %2 %3").arg(c.target.x()).arg(c.target.y()).arg(c.target.z())));
@@ -675,6 +684,7 @@ private slots:
         }
         QVERIFY2(slack > -1e-3 && slack < 1,
                  qPrintable(QString("the nearest corner is %1 px inside the margin").arg(slack)));
+        answerQuestion(QMessageBox::Discard); // the imported body is not saved
         QVERIFY(openAndWait(w, kExample));
     }
 

@@ -78,6 +78,33 @@ QString attributeValue(const XmlElement &element, const QString &name)
 
 } // namespace
 
+QList<TextEdit> firstBodyEdits(const XmlDocument &document, const QString &text,
+                               const QString &bodyId)
+{
+    // The first body is the one whose distance is the score and that the camera follows.
+    QList<TextEdit> edits;
+    for (const XmlElement &e : document.elements)
+        if (e.name == "BODY")
+            return edits;
+    bool interface = false;
+    for (const XmlElement &e : document.elements) {
+        if (e.name == "GLOBAL" && attributeValue(e, "DistanceTravelledBodyID").isEmpty())
+            edits.append(attributeEdit(e, "DistanceTravelledBodyID", bodyId));
+        if (e.name == "INTERFACE") {
+            interface = true;
+            if (attributeValue(e, "TrackBodyID").isEmpty())
+                edits.append(attributeEdit(e, "TrackBodyID", bodyId));
+        }
+    }
+    if (!interface) {
+        const Insertion at = insertionPoint(document, s(text), "INTERFACE", {});
+        edits.append(
+            {int(at.position), 0,
+             "\n" + q(at.indentation) + elementText("INTERFACE", {{"TrackBodyID", bodyId}})});
+    }
+    return edits;
+}
+
 std::optional<SelectedElement> elementAt(const QString &text, int position)
 {
     DiagnosticList problems;
@@ -114,11 +141,7 @@ ModelEditing::ModelEditing(QPlainTextEdit *editor, QWidget *dialogParent, Hooks 
             qOverload<>(&QTimer::start));
 }
 
-namespace {
-
-// The reader's complaint when the text is not well-formed XML, or is not a GAITSYMODE
-// document (empty, another root), or empty when the commands can work on it.
-QString wellFormednessProblem(const QString &text)
+QString modelTextProblem(const QString &text)
 {
     DiagnosticList problems;
     readXmlText(text.toStdString(), "", ParseLimits(), problems);
@@ -139,11 +162,9 @@ QString wellFormednessProblem(const QString &text)
     return {};
 }
 
-} // namespace
-
 void ModelEditing::updateAvailability()
 {
-    const QString reason = wellFormednessProblem(m_editor->toPlainText());
+    const QString reason = modelTextProblem(m_editor->toPlainText());
     if (reason == m_unavailable)
         return;
     m_unavailable = reason;
@@ -202,7 +223,7 @@ std::optional<ModelEditing::Parsed> ModelEditing::parse(const QString &action)
 {
     Parsed parsed;
     parsed.text = m_editor->toPlainText();
-    if (const QString problem = wellFormednessProblem(parsed.text); !problem.isEmpty()) {
+    if (const QString problem = modelTextProblem(parsed.text); !problem.isEmpty()) {
         QMessageBox::warning(m_parent, action, problem);
         return std::nullopt;
     }
@@ -229,32 +250,8 @@ bool ModelEditing::newElement(const QString &kind)
     if (dialog.exec() != QDialog::Accepted)
         return false;
     QList<TextEdit> edits = dialog.edits();
-    // The first body is the one whose distance is the score and that the camera follows.
-    if (kind == "BODY") {
-        bool firstBody = true;
-        for (const XmlElement &e : parsed->document.elements)
-            firstBody = firstBody && e.name != "BODY";
-        if (firstBody) {
-            const QString id = dialog.elementId();
-            bool interface = false;
-            for (const XmlElement &e : parsed->document.elements) {
-                if (e.name == "GLOBAL" && attributeValue(e, "DistanceTravelledBodyID").isEmpty())
-                    edits.append(attributeEdit(e, "DistanceTravelledBodyID", id));
-                if (e.name == "INTERFACE") {
-                    interface = true;
-                    if (attributeValue(e, "TrackBodyID").isEmpty())
-                        edits.append(attributeEdit(e, "TrackBodyID", id));
-                }
-            }
-            if (!interface) {
-                const Insertion at =
-                    insertionPoint(parsed->document, s(parsed->text), "INTERFACE", {});
-                edits.append(
-                    {int(at.position), 0,
-                     "\n" + q(at.indentation) + elementText("INTERFACE", {{"TrackBodyID", id}})});
-            }
-        }
-    }
+    if (kind == "BODY")
+        edits.append(firstBodyEdits(parsed->document, parsed->text, dialog.elementId()));
     if (!makeEdits(edits, dialog.actionName(), parsed->text))
         return false;
     if (m_hooks.select)

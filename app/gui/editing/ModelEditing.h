@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ElementDialog.h"
+#include "config/XmlReader.h"
 
 #include <QObject>
 #include <QString>
@@ -25,6 +26,18 @@ struct SelectedElement {
     QString id;
     int index = -1; // in the reader's list of elements, when known
 };
+
+// The edits that make `bodyId`, the first BODY of a model text that has none yet, the body whose
+// distance is the score (GLOBAL DistanceTravelledBodyID) and that the camera follows (INTERFACE
+// TrackBodyID, in a new INTERFACE when there is none), where those are not set; none when the
+// text has a BODY already. `document` is the parse of `text`. Made after the body's own
+// insertion in the same list, a new INTERFACE at the same place goes before the body.
+QList<TextEdit> firstBodyEdits(const XmlDocument &document, const QString &text,
+                               const QString &bodyId);
+
+// Why the commands cannot work on a model text (it is not well-formed XML, or not a GAITSYMODE
+// document), in words for the user; empty when they can.
+QString modelTextProblem(const QString &text);
 
 // The element whose text holds this position (or starts on its line), if any.
 std::optional<SelectedElement> elementAt(const QString &text, int position);
