@@ -2,6 +2,8 @@
 // GaitSym 2014 requires them (behaviour notes 2.5 and 6), placed as insertionPoint says.
 #include "MeshImport.h"
 
+#include "editing/ModelTextEdits.h"
+
 #include "ModelDocument.h"
 #include "editing/ModelEditing.h"
 
@@ -35,15 +37,6 @@
 namespace gaitsym::gui {
 
 namespace {
-
-QString q(const std::string &s)
-{
-    return QString::fromStdString(s);
-}
-std::string s(const QString &text)
-{
-    return text.toStdString();
-}
 
 // The shortest text that reads back as the same double (no "-0").
 QString number(double value)
