@@ -52,16 +52,20 @@ inline bool trigger(const QMainWindow &window, const QString &text)
     return true;
 }
 
-// When the next modal dialog opens (within 20 s), `answer` gets it; it must close it. Set up
-// before the action that opens the dialog. The returned flag says whether one was answered.
-inline std::shared_ptr<bool> whenModal(std::function<void(QWidget *)> answer)
+// When the next modal dialog with this object name (empty: any) opens within 20 s, `answer`
+// gets it; it must close it. Other modal widgets (a question before it) are left to their own
+// answers. Set up before the action that opens the dialog. The returned flag says whether one
+// was answered.
+inline std::shared_ptr<bool> whenModalNamed(const QString &objectName,
+                                            std::function<void(QWidget *)> answer)
 {
     auto answered = std::make_shared<bool>(false);
     auto *timer = new QTimer(qApp);
     auto tries = std::make_shared<int>(0);
     timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, qApp, [timer, answer, answered, tries] {
-        if (QWidget *modal = QApplication::activeModalWidget()) {
+    QObject::connect(timer, &QTimer::timeout, qApp, [timer, objectName, answer, answered, tries] {
+        QWidget *modal = QApplication::activeModalWidget();
+        if (modal && (objectName.isEmpty() || modal->objectName() == objectName)) {
             timer->stop();
             timer->deleteLater();
             *answered = true;
@@ -75,29 +79,10 @@ inline std::shared_ptr<bool> whenModal(std::function<void(QWidget *)> answer)
     return answered;
 }
 
-// When the next modal dialog with this object name opens (within 20 s), `answer` gets it; other
-// modal widgets (a question before it) are left to their own answers.
-inline std::shared_ptr<bool> whenModalNamed(const QString &objectName,
-                                            std::function<void(QWidget *)> answer)
+// The next modal dialog, whatever it is.
+inline std::shared_ptr<bool> whenModal(std::function<void(QWidget *)> answer)
 {
-    auto answered = std::make_shared<bool>(false);
-    auto *timer = new QTimer(qApp);
-    auto tries = std::make_shared<int>(0);
-    timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, qApp, [timer, objectName, answer, answered, tries] {
-        QWidget *modal = QApplication::activeModalWidget();
-        if (modal && modal->objectName() == objectName) {
-            timer->stop();
-            timer->deleteLater();
-            *answered = true;
-            answer(modal);
-        } else if (++*tries > 1000) {
-            timer->stop();
-            timer->deleteLater();
-        }
-    });
-    timer->start();
-    return answered;
+    return whenModalNamed(QString(), std::move(answer));
 }
 
 // Answers the next question box by clicking one of its buttons; `text` gets the question.
