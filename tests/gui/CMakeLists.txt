@@ -6,7 +6,8 @@ if(TARGET gaitsym_gui_lib)
         tst_modelbuilding.cpp tst_construction.cpp GuiTestSupport.h)
     set_target_properties(tst_gui PROPERTIES AUTOMOC ON)
     target_link_libraries(tst_gui PRIVATE gaitsym_gui_lib simcore_meshes Qt6::Test)
-    target_include_directories(tst_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/renderer)
+    target_include_directories(tst_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/renderer
+        ${PROJECT_SOURCE_DIR}/tests/common)
     target_compile_definitions(tst_gui PRIVATE
         GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources"
         GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"

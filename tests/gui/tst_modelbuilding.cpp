@@ -1,6 +1,7 @@
 // Building and changing a model through the window's element commands and dialogs, driven as a
 // user drives them: the menus by their visible text, the dialogs' fields by keys and clicks.
 #include "GuiTestSupport.h"
+#include "SchemaExamples.h"
 #include "MainWindow.h"
 #include "editing/ElementDialog.h"
 #include "editing/ElementTree.h"
@@ -715,17 +716,7 @@ private slots:
  FitnessType="DistanceTravelled" DistanceTravelledBodyID="Thigh" TimeLimit="1" BMR="0"
  MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"/>
 <ENVIRONMENT Plane="0 0 1 0"/>
-<BODY ID="Thigh" Density="-1" Mass="5" MOI="0.1 0.1 0.02 0 0 0"
- Position="0 0 1" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
-<BODY ID="Shank" Density="-1" Mass="3" MOI="0.05 0.05 0.01 0 0 0"
- Position="0 0 0.5" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
-<MUSCLE ID="Muscle1" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="Thigh"
- Origin="Thigh 0.05 0 0.1" InsertionBodyID="Shank" Insertion="Shank 0.05 0 -0.1" PCA="0.001"
- FibreLength="0.1" ForcePerUnitArea="300000" VMaxFactor="8.4" ActivationK="0.17"/>
-<DATATARGET ID="DataTarget1" Type="Scalar" DataType="XP" Target="Thigh" TargetTimes="0 1"
- TargetValues="0 0.1"/>
-</GAITSYMODE>
-)xml"));
+)xml" + QByteArray(gaitsym::test::kSchemaExamplePrelude) + "</GAITSYMODE>\n"));
         MainWindow w;
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));

@@ -1,6 +1,7 @@
 // AttributeSchema against the parser: for every element type (and muscle type with strap type)
 // a model is written from the schema's own examples and parsed with an attribute observer;
 // every attribute the parser asks for must be described, and every described one asked for.
+#include "SchemaExamples.h"
 #include "TestRegistry.h"
 
 #include "config/AttributeSchema.h"
@@ -15,18 +16,6 @@ using namespace gaitsym;
 
 namespace {
 
-// Bodies, a muscle and a data target for the element under test to refer to (the names the
-// schema's examples use), after IOCONTROL and GLOBAL.
-const char *const kPrelude = R"xml(<BODY ID="Thigh" Density="-1" Mass="5" MOI="0.1 0.1 0.02 0 0 0"
- Position="0 0 1" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
-<BODY ID="Shank" Density="-1" Mass="3" MOI="0.05 0.05 0.01 0 0 0"
- Position="0 0 0.5" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
-<MUSCLE ID="Muscle1" Type="MinettiAlexander" Strap="TwoPoint" OriginBodyID="Thigh"
- Origin="Thigh 0.05 0 0.1" InsertionBodyID="Shank" Insertion="Shank 0.05 0 -0.1" PCA="0.001"
- FibreLength="0.1" ForcePerUnitArea="300000" VMaxFactor="8.4" ActivationK="0.17"/>
-<DATATARGET ID="DataTarget1" Type="Scalar" DataType="XP" Target="Thigh" TargetTimes="0 1"
- TargetValues="0 0.1"/>
-)xml";
 
 // One element type to test: an element with one Type and one Strap value (or none).
 struct Case {
@@ -106,7 +95,7 @@ std::string modelWith(const Case &c, const std::string &element)
         global = writeElement(g, Choice(groupsFor(*g.element, "").size(), 0), false);
     }
     const bool early = name == "IOCONTROL" || name == "GLOBAL";
-    return "<?xml version=\"1.0\"?>\n<GAITSYMODE>\n" + ioControl + global + kPrelude +
+    return "<?xml version=\"1.0\"?>\n<GAITSYMODE>\n" + ioControl + global + test::kSchemaExamplePrelude +
            (early ? "" : element) + "</GAITSYMODE>\n";
 }
 
