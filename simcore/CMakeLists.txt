@@ -69,14 +69,30 @@ set_source_files_properties(io/RuntimeModule.cpp PROPERTIES
     COMPILE_DEFINITIONS "GAITSYM_MODULE_DIR=\"${GAITSYM_MODULE_DIR}\"")
 
 # simcore_batch: genome templates (GaitSym 2014's smart substitution), genome and population
-# files; later the batch evaluation. It builds on simcore, and nothing in simcore depends on it.
+# files, and batch evaluation over worker processes or MPI ranks. It builds on simcore, and
+# nothing in simcore depends on it. MPI itself is in the run-time module libgaitsym-mpi.so,
+# loaded only by a batch that mpirun started.
 add_library(simcore_batch STATIC
     batch/CNumber.cpp
+    batch/Evaluator.cpp
     batch/Expression.cpp
     batch/GenomeFile.cpp
     batch/GenomeTemplate.cpp
+    batch/MpiBatch.cpp
+    batch/ResultsFile.cpp
+    batch/WorkerPool.cpp
 )
 target_link_libraries(simcore_batch PUBLIC simcore)
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+    add_library(gaitsym-mpi MODULE batch/MpiModule.cpp)
+    target_link_libraries(gaitsym-mpi PRIVATE MPI::MPI_C)
+    set_target_properties(gaitsym-mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+        ${GAITSYM_BUILD_MODULE_DIR} CXX_VISIBILITY_PRESET hidden)
+    install(TARGETS gaitsym-mpi LIBRARY DESTINATION ${GAITSYM_INSTALL_MODULE_DIR})
+else()
+    message(STATUS "OpenMPI not found: gaitsym batch runs on one machine only")
+endif()
 
 # Mesh reading with assimp. simcore reads meshes through MeshReader.h: the command line loads the
 # reader from the run-time module libgaitsym-mesh.so when a model first needs one; the desktop

@@ -88,9 +88,14 @@ std::string helpText()
 {
     return R"(Usage: gaitsym [options] [MODEL.xml]
        gaitsym -m TEMPLATE.xml -c GENOME.txt [options]
+       gaitsym batch -c TEMPLATE.xml --population P.tsv --out RESULTS.tsv [--jobs N]
 Runs a GaitSym model (a GAITSYMODE XML file) and prints its score. The model is given with -c
-or as a plain argument; a genome template is filled in from a genome file first. The words batch, optimise and optimize as the first argument are kept
-for subcommands; give a model file of such a name as -c batch or ./batch.
+or as a plain argument; a genome template is filled in from a genome file first.
+
+Subcommands (the first argument; a model file of such a name is given as -c batch or ./batch):
+  batch                     evaluate every genome of a population with a genome template,
+                            over worker processes or MPI ranks (gaitsym batch --help)
+  optimise, optimize        kept for the optimiser of a later version
 
 Options kept from GaitSym 2014:
   -c,  --config FILE                 the model file (default: the bundled example); with -m,
@@ -221,6 +226,7 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
     std::string cameraOption; // the last camera or frame-size option given
     std::string templateFile; // -m: then -c is the genome, as in GaitSym 2014
     // A first argument that is exactly a subcommand word is a subcommand.
+    // (main() runs `batch` before it gets here.)
     if (!args.empty() && (args[0] == "batch" || args[0] == "optimise" || args[0] == "optimize"))
         return fail("gaitsym " + args[0] +
                     " is a subcommand that this version does not have yet (a model file named " +

@@ -1,4 +1,5 @@
 // gaitsym: runs a GaitSym model from the command line, with GaitSym 2014's options.
+#include "BatchCommand.h"
 #include "CommandLine.h"
 #include "FrameOutput.h"
 
@@ -250,6 +251,8 @@ void printContacts(const Simulation &sim)
 int main(int argc, char **argv)
 {
     std::vector<std::string> arguments(argv + 1, argv + argc);
+    if (!arguments.empty() && arguments[0] == "batch")
+        return runBatchCommand({arguments.begin() + 1, arguments.end()});
     CommandLineResult command = parseCommandLine(arguments);
     if (command.action == CommandLineResult::Help) {
         std::cout << helpText();

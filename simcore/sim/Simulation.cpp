@@ -234,7 +234,7 @@ Simulation::Simulation(const ModelDescription &description, const SimulationOpti
     std::string kinematicsPath = options.kinematicsOutput;
     if (kinematicsPath.empty() && !m_global.outputKinematicsFile.empty())
         kinematicsPath = m_global.outputKinematicsFile;
-    if (!kinematicsPath.empty()) {
+    if (!kinematicsPath.empty() && !options.writeNoFiles) {
         std::vector<const Body *> bodies;
         for (const auto &b : m_bodies)
             bodies.push_back(b.get());
@@ -576,7 +576,9 @@ void Simulation::step()
         m_modelState.atCycle = -1;
         writeState = true;
     }
-    if (writeState) {
+    if (writeState && m_options.writeNoFiles) {
+        m_modelStateWritten = true;
+    } else if (writeState) {
         std::string message;
         const std::string path = outputPath(m_modelState.fileName);
         if (writeModelState(path, m_modelState.form, m_modelState.mungeRotation, message)) {

@@ -49,6 +49,10 @@ struct SimulationOptions {
     int kinematicsStride = 1;                  // -S: a kinematics row every n steps
     // -J / GLOBAL InputKinematicsFile: recorded poses replayed instead of simulated.
     std::shared_ptr<const KinematicsRecord> kinematicsInput;
+    // Batch evaluation: the model state and the kinematics are not written, but the run goes
+    // on as if the model state had been (AbortAfterModelStateOutput still ends it), so the score
+    // is the one a plain run of the same model gives.
+    bool writeNoFiles = false;
 };
 
 // A file the model file itself names for writing, and whether the run may write it: only inside
