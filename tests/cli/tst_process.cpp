@@ -23,7 +23,9 @@ using namespace clitest;
 
 namespace {
 
-const QStringList kHeavy = {"libOSMesa", "libLLVM", "libQt6Gui", "libQt6DBus", "libassimp"};
+// MPI (libmpi, through libgaitsym-mpi.so) is loaded only by a batch that mpirun started.
+const QStringList kHeavy = {"libOSMesa", "libLLVM", "libQt6Gui", "libQt6DBus", "libassimp",
+                            "libmpi", "libgaitsym-mpi"};
 
 // A closed unit cube (12 triangles, outward winding) and a model whose body takes its mass
 // properties from it at 1000 kg/m³: mass 1 kg.
@@ -201,7 +203,8 @@ private slots:
         QFile::copy(model, dir.filePath("batch"));
         const Run batch = runGaitsym({"batch"}, dir.path());
         QCOMPARE(batch.exitCode, 1);
-        QVERIFY2(batch.err.contains("gaitsym batch is a subcommand"), qPrintable(batch.err));
+        QVERIFY2(batch.err.contains("gaitsym batch: error: gaitsym batch needs a genome template"),
+                 qPrintable(batch.err));
         for (const QString &word : {QString("optimise"), QString("optimize")})
             QCOMPARE(runGaitsym({word, "-c", model}, dir.path()).exitCode, 1);
         QCOMPARE(runGaitsym({"./batch"}, dir.path()).exitCode, 0);
