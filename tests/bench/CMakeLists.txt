@@ -15,3 +15,7 @@ endif()
 # gaitsym as a whole process against a baseline binary (tools/bench-process.sh runs it).
 add_executable(bench_process bench_process.cpp)
 target_link_libraries(bench_process PRIVATE Qt6::Core)
+# gaitsym batch with worker processes and MPI ranks, and where an evaluation's time goes
+# (tools/bench-batch.sh runs it).
+add_executable(bench_batch bench_batch.cpp)
+target_link_libraries(bench_batch PRIVATE simcore_batch simcore_meshes)

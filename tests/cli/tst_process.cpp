@@ -269,6 +269,38 @@ private slots:
         QCOMPARE(quiet.exitCode, 0);
         QVERIFY2(quiet.output.isEmpty(), quiet.output.constData());
     }
+
+    void batchProgressOnATerminal()
+    {
+        // 24 rows of a slider run for 20000 steps each: long enough for the line to show.
+        QTemporaryDir dir;
+        QString text = QString::fromUtf8(kModel);
+        text.replace("%GLOBAL%", "").replace("%EXTRA%", "");
+        text.replace("TimeLimit=\"0.5\"", "TimeLimit=\"20\"");
+        text.replace("LinearVelocity=\"1 0 0\"", "LinearVelocity=\"[[g(0)]] 0 0\"");
+        QFile model(dir.filePath("t.xml"));
+        QVERIFY(model.open(QIODevice::WriteOnly));
+        model.write(text.toUtf8());
+        model.close();
+        QFile population(dir.filePath("p.tsv"));
+        QVERIFY(population.open(QIODevice::WriteOnly));
+        for (int i = 1; i <= 24; ++i)
+            population.write(QByteArray::number(i) + "\n");
+        population.close();
+        const TerminalRun terminal = runOnTerminal(
+            {"batch", "-c", "t.xml", "--population", "p.tsv", "--out", "r.tsv", "--jobs", "2"},
+            dir.path());
+        QCOMPARE(terminal.exitCode, 0);
+        QVERIFY2(terminal.output.contains("\r\033[Kgaitsym batch: "),
+                 terminal.output.right(400).constData());
+        QVERIFY(terminal.output.contains(" of 24 rows, "));
+        QVERIFY(terminal.output.contains(" evaluations/s"));
+        // The best so far: the fastest slider travels furthest, 24 m/s for 20 s.
+        QVERIFY(terminal.output.contains(", best "));
+        const qsizetype summary = terminal.output.lastIndexOf("gaitsym batch: 24 rows in r.tsv");
+        QVERIFY(summary > 0);
+        QVERIFY(terminal.output.mid(0, summary).endsWith("\r\033[K"));
+    }
 };
 
 GAITSYM_REGISTER_TEST(TestProcess)
