@@ -25,6 +25,7 @@
 #include <thread>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <unistd.h>
 
 namespace gaitsym {
@@ -123,8 +124,15 @@ Parsed parseBatchOptions(const std::vector<std::string> &args, BatchOptions &opt
         message = "gaitsym batch needs a results file (--out FILE.tsv)";
         return Parsed::Error;
     }
-    if (options.jobs == 0)
-        options.jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+    if (options.jobs == 0) {
+        // The cores this process may run on (a cluster job's allocation, taskset).
+        cpu_set_t cpus;
+        CPU_ZERO(&cpus);
+        options.jobs = sched_getaffinity(0, sizeof cpus, &cpus) == 0
+                           ? CPU_COUNT(&cpus)
+                           : int(std::thread::hardware_concurrency());
+        options.jobs = std::max(1, options.jobs);
+    }
     return Parsed::Run;
 }
 

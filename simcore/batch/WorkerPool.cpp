@@ -208,7 +208,7 @@ BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error)
             std::optional<ResultMessage> message;
             if (ok)
                 message = decodeResult(bytes.data(), bytes.size());
-            if (work.stop && *work.stop)
+            if (!message && work.stop && *work.stop)
                 break; // a worker gone because the batch is being stopped is not a failed row
             if (!message) {
                 // The worker died evaluating its row: that row fails, a new worker takes over.

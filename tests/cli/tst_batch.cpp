@@ -317,6 +317,44 @@ private slots:
         QCOMPARE(readFile(dir.filePath("r.tsv")), before);
     }
 
+    void aDeadWorkerFailsOnlyItsRow()
+    {
+        QTemporaryDir dir;
+        QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.25)));
+        QByteArray population;
+        for (int i = 0; i < 10; ++i)
+            population += QByteArray::number(0.15 + 0.002 * i) + " 0.6\n";
+        QVERIFY(writeFile(dir.filePath("p.tsv"), population));
+        QProcess p;
+        p.setWorkingDirectory(dir.path());
+        p.start(GAITSYM_BINARY, {"batch", "-c", "t.xml", "--population", "p.tsv", "--out",
+                                 "r.tsv", "--jobs", "2"});
+        QVERIFY(p.waitForStarted());
+        QElapsedTimer clock;
+        clock.start();
+        while (resultLineCount(dir.filePath("r.tsv")) < 2 && clock.elapsed() < 120000)
+            QThread::msleep(5);
+        // One of the batch's worker processes dies (as a crash would end it).
+        const QString pid = QString::number(p.processId());
+        const QList<QByteArray> children =
+            readFile("/proc/" + pid + "/task/" + pid + "/children").simplified().split(' ');
+        QVERIFY2(children.size() == 2, children.join(' ').constData());
+        QCOMPARE(::kill(pid_t(children[0].toInt()), SIGKILL), 0);
+        QVERIFY(p.waitForFinished(120000));
+        QCOMPARE(p.exitCode(), 0);
+        const Results results = readResults(dir.filePath("r.tsv"));
+        QCOMPARE(results.size(), 10);
+        int failed = 0;
+        for (const QStringList &fields : results) {
+            if (fields.value(1) != "worker_failed")
+                continue;
+            ++failed;
+            QCOMPARE(fields.value(0), "nan");
+            QVERIFY2(fields.value(6).contains("ended with signal 9"), qPrintable(fields.join(' ')));
+        }
+        QCOMPARE(failed, 1);
+    }
+
     void otherInputsAreRefused()
     {
         QTemporaryDir dir;
