@@ -31,9 +31,9 @@ QByteArray readFile(const QString &path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-// The bundled hopper (WorldStep, muscles, contacts) with a driver's timing and value from the
-// genome and a 0.3 s run.
-QByteArray hopperTemplate(double timeLimit = 0.3)
+// The bundled hopper (WorldStep, muscles, contacts) with a driver's first duration and value
+// from the genome and a 0.1 s run (1001 steps).
+QByteArray hopperTemplate(double timeLimit = 0.1)
 {
     QByteArray text = readFile(GAITSYM_EXAMPLES_DIR "/hopper.xml");
     const QByteArray pairs = "DurationValuePairs=\"0.1719 0.000 0.1968 0.703 0.3770 0.458\"";
@@ -41,7 +41,7 @@ QByteArray hopperTemplate(double timeLimit = 0.3)
     if (at < 0)
         qFatal("the hopper's driver has changed");
     text.replace(at, pairs.size(),
-                 "DurationValuePairs=\"[[g(0)]] 0.000 0.1968 [[g(1)]] 0.3770 0.458\"");
+                 "DurationValuePairs=\"[[g(0)]] [[g(1)]] 0.1968 0.703 0.3770 0.458\"");
     text.replace("TimeLimit=\"3\"", "TimeLimit=\"" + QByteArray::number(timeLimit) + "\"");
     return text;
 }
@@ -115,6 +115,14 @@ Run runMpi(int ranks, const QStringList &arguments, const QString &dir)
 {
     QProcess p;
     p.setWorkingDirectory(dir);
+    // In the sanitizer build the ranks are checked by AddressSanitizer and UBSan but not for
+    // leaks: OpenMPI leaves its own allocations at MPI_Finalize, from plugins it has already
+    // unloaded when LeakSanitizer reports, so they cannot be told apart by library. The same
+    // evaluation code is leak-checked in the worker-process runs.
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    if (environment.contains("ASAN_OPTIONS"))
+        environment.insert("ASAN_OPTIONS", environment.value("ASAN_OPTIONS") + ":detect_leaks=0");
+    p.setProcessEnvironment(environment);
     p.start(mpirun(), QStringList{"--allow-run-as-root", "--oversubscribe", "-np",
                                   QString::number(ranks), GAITSYM_BINARY} +
                           arguments);
@@ -207,7 +215,7 @@ private slots:
             QCOMPARE(f.value(f.indexOf("Steps:") + 1), reference[row].value(3));
             QCOMPARE(f.value(f.indexOf("Time:") + 1), reference[row].value(2));
         }
-        // The QuickStep rows differ from each other: the genome reached the simulation.
+        // The rows differ from each other: the genome reached the simulation.
         QVERIFY(reference[1].value(0) != reference[2].value(0));
     }
 
@@ -258,7 +266,7 @@ private slots:
     {
         QFETCH(int, signal);
         QTemporaryDir dir;
-        QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.25)));
+        QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.15)));
         QByteArray population;
         for (int i = 0; i < 16; ++i)
             population += QByteArray::number(0.15 + 0.002 * i) + " " +
@@ -320,7 +328,7 @@ private slots:
     void aDeadWorkerFailsOnlyItsRow()
     {
         QTemporaryDir dir;
-        QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.25)));
+        QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.15)));
         QByteArray population;
         for (int i = 0; i < 10; ++i)
             population += QByteArray::number(0.15 + 0.002 * i) + " 0.6\n";
