@@ -6,6 +6,8 @@ add_library(simcore STATIC
     config/Diagnostics.cpp
     config/ElementReader.cpp
     config/ModelParser.cpp
+    config/Mirror.cpp
+    config/MirrorElements.cpp
     config/ModelReferences.cpp
     config/ParseBody.cpp
     config/ParseContext.cpp

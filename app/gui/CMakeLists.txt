@@ -1,6 +1,7 @@
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
     construction/MeshImport.cpp
+    construction/Mirror.cpp
     EditorPanel.cpp
     editing/ElementDialog.cpp
     editing/ElementTree.cpp

@@ -2,6 +2,7 @@
 #include "MainWindow.h"
 
 #include "construction/MeshImport.h"
+#include "construction/Mirror.h"
 #include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
 #include "editing/ModelTextEdits.h"
@@ -247,6 +248,7 @@ void MainWindow::buildModelMenu()
     m_modelEditing->addActions(m_modelMenu);
     m_modelMenu->addSeparator();
     m_meshImport->addAction(m_modelMenu);
+    m_mirror->addActions(m_modelMenu);
     m_modelMenu->addSeparator();
     // Show or hide the selected element in the viewport: a view setting, not an edit.
     m_visibleAction = m_modelMenu->addAction("&Visible");
@@ -1178,6 +1180,10 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     importHooks.graphicsRoot = [this] { return m_preferences.graphicsPath; };
     m_meshImport = new MeshImport(m_modelEditing, m_editor, this, importHooks);
     connect(m_meshImport, &MeshImport::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    m_mirror = new MirrorCommand(m_modelEditing, m_editor, this, hooks,
+                                 {importHooks.modelFile, importHooks.graphicsRoot});
+    connect(m_mirror, &MirrorCommand::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
 }
 

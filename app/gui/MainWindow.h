@@ -30,6 +30,7 @@ namespace gaitsym::gui {
 class EditorPanel;
 class ElementTree;
 class MeshImport;
+class MirrorCommand;
 class ModelEditing;
 class PlotDock;
 class ViewControl;
@@ -221,6 +222,7 @@ private:
     QString m_newModelFolder;
     ModelEditing *m_modelEditing = nullptr;
     MeshImport *m_meshImport = nullptr;
+    MirrorCommand *m_mirror = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;
     // ModelEditing's commands, and the Undo and Redo named after their steps.

@@ -1,8 +1,10 @@
-// SanityCheck: the left/right symmetry check. Points are compared with coordinate k negated,
-// directions the same way up to sign, inertia tensors with the products involving k negated,
-// orientations as mirrored rotations (M R M, M = diag with -1 at k), scalars as they are.
+// SanityCheck: the left/right symmetry check. Each left quantity is mirrored by Mirror.h (the
+// reflection the window's Mirror command writes with) and compared with the right one: points
+// and inertia tensors directly, directions up to sign, orientations as rotation matrices, hinge
+// stops in either of the two forms a mirrored hinge can take, scalars as they are.
 #include "SanityCheck.h"
 
+#include "Mirror.h"
 #include "StringGrammar.h"
 
 #include <cmath>
@@ -42,13 +44,10 @@ class SymmetryChecker {
 public:
     SymmetryChecker(ModelDescription &model, double tolerance)
         : m_model(model), m_left(model.sanityCheckLeft), m_right(model.sanityCheckRight),
-          m_tolerance(tolerance)
+          m_tolerance(tolerance),
+          m_mirror(Mirror::fromAxisName(model.sanityCheckAxis).value_or(Mirror(1))),
+          m_axisName(1, m_mirror.axisName())
     {
-        const char a = model.sanityCheckAxis.empty() ? 'y' : model.sanityCheckAxis[0];
-        m_axis = (a == 'x' || a == 'X') ? 0 : (a == 'z' || a == 'Z') ? 2 : 1;
-        m_axisName = std::string(1, "xyz"[m_axis]);
-        m_mirror = Eigen::Matrix3d::Identity();
-        m_mirror(m_axis, m_axis) = -1;
     }
 
     void run()
@@ -64,19 +63,7 @@ private:
     // The name with every Left replaced by Right and every Right by Left.
     std::string mirrorName(const std::string &name) const
     {
-        std::string out;
-        for (size_t i = 0; i < name.size();) {
-            if (name.compare(i, m_left.size(), m_left) == 0) {
-                out += m_right;
-                i += m_left.size();
-            } else if (name.compare(i, m_right.size(), m_right) == 0) {
-                out += m_left;
-                i += m_right.size();
-            } else {
-                out += name[i++];
-            }
-        }
-        return out;
+        return gaitsym::mirrorName(name, m_left, m_right);
     }
 
     // Calls compare(left, right) for every element whose ID contains Left and whose mirrored
@@ -141,7 +128,7 @@ private:
     void point(const std::string &attribute, const std::string &quantity, const Eigen::Vector3d &l,
                const Eigen::Vector3d &r)
     {
-        const double d = (r - m_mirror * l).cwiseAbs().maxCoeff();
+        const double d = (r - m_mirror.point(l)).cwiseAbs().maxCoeff();
         if (exceeds(d))
             warn(attribute, quantity + " (world, " + m_axisName + " negated)",
                  formatValues(values(l)), formatValues(values(r)), d);
@@ -152,7 +139,7 @@ private:
     bool direction(const std::string &attribute, const std::string &quantity,
                    const Eigen::Vector3d &l, const Eigen::Vector3d &r)
     {
-        const Eigen::Vector3d m = m_mirror * l;
+        const Eigen::Vector3d m = m_mirror.point(l);
         const double same = (r - m).cwiseAbs().maxCoeff();
         const double opposite = (r + m).cwiseAbs().maxCoeff();
         const double d = std::min(same, opposite);
@@ -165,7 +152,8 @@ private:
     void orientation(const std::string &attribute, const Eigen::Quaterniond &l,
                      const Eigen::Quaterniond &r)
     {
-        const Eigen::Matrix3d mirrored = m_mirror * l.normalized().toRotationMatrix() * m_mirror;
+        const Eigen::Matrix3d mirrored =
+            m_mirror.orientation(l.normalized()).toRotationMatrix();
         const double d = (r.normalized().toRotationMatrix() - mirrored).cwiseAbs().maxCoeff();
         if (exceeds(d))
             warn(attribute, "orientation (w x y z; mirrored rotation matrices compared)",
@@ -174,7 +162,7 @@ private:
 
     void inertia(const Eigen::Matrix3d &l, const Eigen::Matrix3d &r)
     {
-        const double d = (r - m_mirror * l * m_mirror).cwiseAbs().maxCoeff();
+        const double d = (r - m_mirror.inertia(l)).cwiseAbs().maxCoeff();
         if (exceeds(d))
             warn("MOI",
                  "inertia tensor (I11 I22 I33 I12 I13 I23; products with " + m_axisName +
@@ -224,10 +212,11 @@ private:
             // A mirrored rotation turns the other way about the mirrored axis, so the stops
             // swap and change sign unless the right axis was given the other way round.
             if (sameWay) {
-                scalar("ParamLoStop", "low stop (minus the other's high stop)", l.loStop,
-                       -r.hiStop);
-                scalar("ParamHiStop", "high stop (minus the other's low stop)", l.hiStop,
-                       -r.loStop);
+                const auto [lo, hi] = m_mirror.stops(l.loStop, l.hiStop);
+                scalar("ParamLoStop", "low stop, mirrored (minus the left high stop)", lo,
+                       r.loStop);
+                scalar("ParamHiStop", "high stop, mirrored (minus the left low stop)", hi,
+                       r.hiStop);
             } else {
                 scalar("ParamLoStop", "low stop", l.loStop, r.loStop);
                 scalar("ParamHiStop", "high stop", l.hiStop, r.hiStop);
@@ -280,7 +269,8 @@ private:
             for (int i = 0; i < 3; ++i)
                 direction("Quaternion", names[i], lq * Eigen::Vector3d::Unit(i),
                           rq * Eigen::Vector3d::Unit(i));
-            point("Dimensions", "dimensions", m_mirror * l.dimensions, r.dimensions);
+            // Lengths, not coordinates: compared as they are (point() mirrors, so mirror first).
+            point("Dimensions", "dimensions", m_mirror.point(l.dimensions), r.dimensions);
         } else {
             scalar("Radius", "radius", l.radius, r.radius);
         }
@@ -370,9 +360,8 @@ private:
     ModelDescription &m_model;
     std::string m_left, m_right;
     double m_tolerance;
-    int m_axis = 1;
+    Mirror m_mirror;
     std::string m_axisName;
-    Eigen::Matrix3d m_mirror;
     // The pair being compared.
     std::string m_kind, m_leftId, m_rightId;
     SourceLocation m_leftLocation;

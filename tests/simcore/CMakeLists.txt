@@ -12,6 +12,7 @@ add_executable(tst_simcore
     tst_muscles.cpp
     tst_massproperties.cpp
     tst_sanity.cpp
+    tst_mirror.cpp
     tst_limits.cpp
     tst_outputpaths.cpp
     tst_plausibility.cpp
