@@ -316,8 +316,10 @@ private:
     {
         if (f.exact)
             return m_m.point(local);
-        const Eigen::Vector3d world = f.from.position + f.from.orientation * local;
-        return f.to.orientation.conjugate() * (m_m.point(world) - f.to.position);
+        // R'ᵀ (M (p + R l) − p'), with the rotation and the translation apart, so that a
+        // coordinate in which the two frames agree comes out as exactly as it went in.
+        return f.to.orientation.conjugate() * m_m.point(f.from.orientation * local) +
+               f.to.orientation.conjugate() * (m_m.point(f.from.position) - f.to.position);
     }
     Eigen::Vector3d mapVector(const FrameMap &f, const Eigen::Vector3d &local, bool axial) const
     {
@@ -335,11 +337,10 @@ private:
         };
         if (f.exact)
             return mirror(local);
-        const Eigen::Vector3d world =
-            f.from.orientation * local +
-            (angular ? f.from.angularVelocity : f.from.linearVelocity);
-        return f.to.orientation.conjugate() *
-               (mirror(world) - (angular ? f.to.angularVelocity : f.to.linearVelocity));
+        const Eigen::Vector3d &from = angular ? f.from.angularVelocity : f.from.linearVelocity;
+        const Eigen::Vector3d &to = angular ? f.to.angularVelocity : f.to.linearVelocity;
+        return f.to.orientation.conjugate() * mirror(f.from.orientation * local) +
+               f.to.orientation.conjugate() * (mirror(from) - to);
     }
     Eigen::Quaterniond mapOrientation(const FrameMap &f, const Eigen::Quaterniond &q,
                                       bool axialZ) const

@@ -18,6 +18,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 namespace gaitsym::gui {
@@ -267,10 +268,11 @@ bool MirrorCommand::run(bool everyLeft)
             if (m.counterpart)
                 replaced << q(m.kind + " " + m.id);
         const QString question =
-            QString(plan.replaced() == 1 ? "%1 already exists." : "%2 of the mirrored elements "
-                                                                  "exist already: %1.")
-                .arg(listed(replaced))
-                .arg(plan.replaced());
+            plan.replaced() == 1
+                ? replaced.front() + " already exists."
+                : QString("%1 of the mirrored elements exist already: %2.")
+                      .arg(plan.replaced())
+                      .arg(listed(replaced));
         const auto answer = QMessageBox::question(
             m_parent, title, question + "\n\nReplace them with the mirrors?",
             QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
