@@ -192,8 +192,8 @@ public:
     {
         if (!m_description || !isMirrorable(m_e.name))
             return fail(problem, m_e.name + " elements are not mirrored");
-        if (m_e.name == "BODY" && !prepareMesh())
-            return fail(problem, m_problem);
+        if (m_e.name == "BODY")
+            prepareMesh();
         if (m_e.name == "DRIVER" && !checkDriver())
             return fail(problem, m_problem);
         for (size_t i = 0; i < m_e.attributes.size() && m_problem.empty(); ++i)
@@ -567,20 +567,18 @@ private:
 
     // A BODY's mesh: the file named with Left and Right swapped where there is one, else the
     // same mesh drawn mirrored (the scale negated on the axis, the winding reversed).
-    bool prepareMesh()
+    void prepareMesh()
     {
         const std::string file = value("GraphicFile");
         if (file.empty())
-            return true;
+            return;
         const std::string mirrored = m_in.mirrored(file);
         const std::string folder =
             std::filesystem::path(m_in.model.fileName).parent_path().string();
-        if (mirrored != file && resolveMeshPath(mirrored, m_in.options.graphicsRoot, folder)) {
+        if (mirrored != file && resolveMeshPath(mirrored, m_in.options.graphicsRoot, folder))
             m_mirroredMesh = mirrored;
-            return true;
-        }
-        m_flipMesh = true;
-        return true;
+        else
+            m_flipMesh = true;
     }
 
     void mesh(size_t i)

@@ -479,6 +479,16 @@ private slots:
         QVERIFY2(mismatches(mirrored).empty(), mirrored.diagnostics.formatAll().c_str());
         QVERIFY(hasMirrorStrings(mirrored));
 
+        // One muscle alone, onto bodies that exist: through their poses, the same numbers.
+        const size_t quad = indexOf(mirrored, "MUSCLE", "LeftQuad");
+        std::string why;
+        const auto alone = mirroredElementText(plan.text, mirrored, quad, o, {quad}, why);
+        QVERIFY2(alone, why.c_str());
+        const auto existing = elementTexts(plan.text, "MUSCLE");
+        const QString differ =
+            numbersDiffer(attributesOf(*alone), attributesOf(existing.at("RightQuad")), 1e-15);
+        QVERIFY2(differ.isEmpty(), qPrintable(differ));
+
         // Mirroring again: every mirror now replaces its counterpart, and nothing else moves.
         const MirrorPlan again =
             planMirror(plan.text, mirrored, leftElements(mirrored.document, o), o);
