@@ -329,8 +329,7 @@ private:
         return f.to.orientation.conjugate() * mirror(f.from.orientation * local);
     }
     // A BODY velocity after a body ID: in that body's axes, that body's velocity added.
-    Eigen::Vector3d mapVelocity(const FrameMap &f, const Eigen::Vector3d &local,
-                                bool angular) const
+    Eigen::Vector3d mapVelocity(const FrameMap &f, const Eigen::Vector3d &local, bool angular) const
     {
         auto mirror = [&](const Eigen::Vector3d &v) {
             return angular ? m_m.axial(v) : m_m.point(v);
@@ -500,7 +499,8 @@ private:
         const std::string lowName = isLow ? a.name : partnerOf(a.name);
         const std::string highName = isLow ? partnerOf(a.name) : a.name;
         const double big = std::numeric_limits<double>::max();
-        Eigen::Vector3d low = Eigen::Vector3d::Constant(-big), high = Eigen::Vector3d::Constant(big);
+        Eigen::Vector3d low = Eigen::Vector3d::Constant(-big),
+                        high = Eigen::Vector3d::Constant(big);
         for (auto [name, target] : {std::pair{lowName, &low}, std::pair{highName, &high}})
             if (has(name)) {
                 auto v = three(name, tokenize(value(name)));
@@ -631,8 +631,7 @@ private:
     {
         const XmlAttribute &a = m_e.attributes[i];
         const bool user = value("AxisMode") == "UserEuler";
-        const std::string body =
-            value(iequals(a.name, "Axis2") && !user ? "Body2ID" : "Body1ID");
+        const std::string body = value(iequals(a.name, "Axis2") && !user ? "Body2ID" : "Body1ID");
         auto f = frameMap(a.name, body == "World" ? "" : body);
         auto v = f ? three(a.name, tokenize(a.value)) : std::nullopt;
         if (v)
@@ -720,8 +719,8 @@ private:
                 if (auto v = parseNumber(a.value))
                     return set(i, number(-*v));
         }
-        if (kind == "DRIVER" && (iequals(name, "PhaseDelay") || iequals(name, "Delay") ||
-                                 iequals(name, "Delays")))
+        if (kind == "DRIVER" &&
+            (iequals(name, "PhaseDelay") || iequals(name, "Delay") || iequals(name, "Delays")))
             return driverPhase(i);
         // Wrapping cylinders: the sense the path wraps in goes with the axis.
         const bool cylinder = kind == "MUSCLE" && (iequals(name, "CylinderAxis") ||
@@ -761,8 +760,8 @@ private:
         std::vector<Change> changes;
         for (const auto &[i, v] : m_values) {
             const TextRange &r = m_e.attributes[i].valueRange;
-            changes.push_back({r.begin - base, r.end - base,
-                               QString::fromStdString(escapeXmlAttribute(v))});
+            changes.push_back(
+                {r.begin - base, r.end - base, QString::fromStdString(escapeXmlAttribute(v))});
         }
         for (const auto &[i, n] : m_names) {
             const TextRange &r = m_e.attributes[i].nameRange;
@@ -898,8 +897,9 @@ std::vector<size_t> leftElements(const XmlDocument &doc, const MirrorOptions &op
 
 size_t MirrorPlan::replaced() const
 {
-    return size_t(std::count_if(elements.begin(), elements.end(),
-                                [](const MirroredElement &e) { return e.counterpart.has_value(); }));
+    return size_t(std::count_if(elements.begin(), elements.end(), [](const MirroredElement &e) {
+        return e.counterpart.has_value();
+    }));
 }
 
 std::optional<std::string> mirroredElementText(const std::string &text,
@@ -928,8 +928,8 @@ MirrorPlan planMirror(const std::string &text, const ModelDescription &model,
         return plan;
     }
     if (model.diagnostics.hasErrors()) {
-        plan.problem = "the model has errors; correct them first (" +
-                       firstErrors(model.diagnostics) + ")";
+        plan.problem =
+            "the model has errors; correct them first (" + firstErrors(model.diagnostics) + ")";
         return plan;
     }
     Input in(text, model, options);
@@ -984,7 +984,8 @@ MirrorPlan planMirror(const std::string &text, const ModelDescription &model,
         if (auto it = in.firstOf.find({m.kind, m.id}); it != in.firstOf.end())
             m.counterpart = it->second;
         if (const std::string why = idProblem(doc, m.kind, m.id, m.counterpart); !why.empty()) {
-            plan.problem = m.kind + " " + m.sourceId + " cannot be mirrored as " + m.id + ": " + why;
+            plan.problem =
+                m.kind + " " + m.sourceId + " cannot be mirrored as " + m.id + ": " + why;
             return plan;
         }
         std::string why;
@@ -1033,8 +1034,8 @@ MirrorPlan planMirror(const std::string &text, const ModelDescription &model,
             return plan;
         }
         placed[{m.kind, m.id}] = at;
-        insertions[at] += "\n" + indentationBefore(in.utf16, doc.elements[m.source].range.begin) +
-                          m.text;
+        insertions[at] +=
+            "\n" + indentationBefore(in.utf16, doc.elements[m.source].range.begin) + m.text;
     }
     for (const auto &[at, inserted] : insertions)
         plan.edits.push_back({{at, at}, inserted});

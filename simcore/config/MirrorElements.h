@@ -15,7 +15,7 @@ namespace gaitsym {
 
 struct MirrorOptions {
     std::string left = "Left", right = "Right"; // IOCONTROL SanityCheckLeft and Right
-    int axis = 1;                                // SanityCheckAxis: 0 x, 1 y, 2 z
+    int axis = 1;                               // SanityCheckAxis: 0 x, 1 y, 2 z
     // Whether DRIVERs are mirrored too, and the phase offset their mirrors get, as a fraction
     // of their cycle.
     bool drivers = false;

@@ -152,8 +152,7 @@ private:
     void orientation(const std::string &attribute, const Eigen::Quaterniond &l,
                      const Eigen::Quaterniond &r)
     {
-        const Eigen::Matrix3d mirrored =
-            m_mirror.orientation(l.normalized()).toRotationMatrix();
+        const Eigen::Matrix3d mirrored = m_mirror.orientation(l.normalized()).toRotationMatrix();
         const double d = (r.normalized().toRotationMatrix() - mirrored).cwiseAbs().maxCoeff();
         if (exceeds(d))
             warn(attribute, "orientation (w x y z; mirrored rotation matrices compared)",

@@ -98,7 +98,8 @@ bool clickInTree(MainWindow &w, const QString &kind, const QString &id)
         for (QTreeWidgetItem *p = item->parent(); p; p = p->parent())
             p->setExpanded(true);
         tree->scrollToItem(item);
-        QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualItemRect(item).center());
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, {},
+                          tree->visualItemRect(item).center());
         const auto selected = elements->selectedElement();
         if (selected && selected->kind == kind && selected->id == id)
             return true;
@@ -197,7 +198,8 @@ private slots:
         QVERIFY(!after.contains("RightQuadDriver")); // drivers only when asked
         QVERIFY(w.modelInfo().bodies.contains("RightThigh"));
         // The mirrored model is symmetric as the sanity check sees it.
-        const ModelDescription parsed = parseModelText(after.toStdString(), m_model.toStdString(), {});
+        const ModelDescription parsed =
+            parseModelText(after.toStdString(), m_model.toStdString(), {});
         QVERIFY(!parsed.diagnostics.hasErrors());
         QVERIFY2(parsed.diagnostics.formatAll().find("left/right mismatch") == std::string::npos,
                  parsed.diagnostics.formatAll().c_str());

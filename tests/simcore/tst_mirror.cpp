@@ -135,15 +135,19 @@ std::map<std::string, std::string> elementTexts(const std::string &text, const s
 // sphere, and two wrapping muscles (an axis and a quaternion for their cylinders), one driven.
 std::string oneSidedModel()
 {
-    return trunkModel(std::string(R"(<BODY ID="Trunk" Mass="30" MOI="1 2 3 0 0 0" Position="0.1 0.05 1" Quaternion="20d 0.3 0.2 1" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+    return trunkModel(
+        std::string(
+            R"(<BODY ID="Trunk" Mass="30" MOI="1 2 3 0 0 0" Position="0.1 0.05 1" Quaternion="20d 0.3 0.2 1" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
 <BODY ID="LeftThigh" Mass="5" MOI="0.1 0.12 0.06 0.01 0.02 0.005" Position="Trunk 0.02 0.15 -0.35" Quaternion="Trunk 10d 1 0.5 0.2" LinearVelocity="0.1 0.2 0" AngularVelocity="Trunk 1 -2 0.5"/>
 <JOINT ID="TrunkInWorld" Type="Fixed" Body1ID="World" Body2ID="Trunk"/>
 <JOINT ID="LeftHip" Type="Hinge" Body1ID="Trunk" Body2ID="LeftThigh" HingeAnchor="Trunk 0 0.15 -0.15" HingeAxis="Trunk 0.2 1 0.1" StartAngleReference="0.05" ParamLoStop="-0.3" ParamHiStop="11.5d" LoStopTorqueLimit="-1e6" StopBounce="0"/>
 <GEOM ID="LeftKnee" Type="Sphere" BodyID="LeftThigh" Position="LeftThigh 0.01 0.02 -0.2" Quaternion="LeftThigh 1 0 0 0" Radius="0.03"/>
-<MUSCLE ID="LeftQuad" )") + kMuscle +
-                      R"( Strap="CylinderWrap" OriginBodyID="Trunk" Origin="Trunk 0.1 0.12 -0.1" InsertionBodyID="LeftThigh" Insertion="LeftThigh 0.04 0.01 -0.2" CylinderBodyID="LeftThigh" CylinderPosition="LeftThigh 0.03 0 0.2" CylinderRadius="0.04" CylinderAxis="LeftThigh 0.1 1 0.2"/>
-<MUSCLE ID="LeftHam" )" + kMuscle +
-                      R"( Strap="CylinderWrap" OriginBodyID="Trunk" Origin="Trunk -0.1 0.14 -0.1" InsertionBodyID="LeftThigh" Insertion="LeftThigh -0.04 0.01 -0.2" CylinderBodyID="Trunk" CylinderPosition="Trunk -0.03 0.15 -0.15" CylinderRadius="-0.03" CylinderQuaternion="Trunk 80d 1 0.1 0.3"/>
+<MUSCLE ID="LeftQuad" )") +
+        kMuscle +
+        R"( Strap="CylinderWrap" OriginBodyID="Trunk" Origin="Trunk 0.1 0.12 -0.1" InsertionBodyID="LeftThigh" Insertion="LeftThigh 0.04 0.01 -0.2" CylinderBodyID="LeftThigh" CylinderPosition="LeftThigh 0.03 0 0.2" CylinderRadius="0.04" CylinderAxis="LeftThigh 0.1 1 0.2"/>
+<MUSCLE ID="LeftHam" )" +
+        kMuscle +
+        R"( Strap="CylinderWrap" OriginBodyID="Trunk" Origin="Trunk -0.1 0.14 -0.1" InsertionBodyID="LeftThigh" Insertion="LeftThigh -0.04 0.01 -0.2" CylinderBodyID="Trunk" CylinderPosition="Trunk -0.03 0.15 -0.15" CylinderRadius="-0.03" CylinderQuaternion="Trunk 80d 1 0.1 0.3"/>
 <DRIVER ID="LeftQuadDriver" Type="Cyclic" Target="LeftQuad" DurationValuePairs="0.02 1 0.03 0.2" PhaseDelay="0.25"/>
 )");
 }
@@ -241,10 +245,10 @@ private slots:
         const BodyDescription *left = d.findBody("LeftArm"), *right = d.findBody("RightArm");
         const Eigen::Matrix3d M = Mirror(1).matrix();
         QVERIFY((right->position - Eigen::Vector3d(1, -2, 3)).norm() < 1e-15);
-        QVERIFY((right->orientation.toRotationMatrix() -
-                 M * left->orientation.toRotationMatrix() * M)
-                    .cwiseAbs()
-                    .maxCoeff() < 1e-15);
+        QVERIFY(
+            (right->orientation.toRotationMatrix() - M * left->orientation.toRotationMatrix() * M)
+                .cwiseAbs()
+                .maxCoeff() < 1e-15);
     }
 
     // A hinge on a body mirrored with it: its axis mirrored as a point, its angles negated,
@@ -263,10 +267,10 @@ private slots:
         QVERIFY(!j.count("LoStopTorqueLimit"));
         // On the trunk, which is its own mirror and not on the plane: through world coordinates.
         QCOMPARE(tokenize(j["HingeAxis"])[0], std::string("Trunk"));
-        const MirrorPlan plan = planMirror(text, parse(text),
-                                           {indexOf(parse(text), "BODY", "LeftThigh"),
-                                            indexOf(parse(text), "JOINT", "LeftHip")},
-                                           {});
+        const MirrorPlan plan = planMirror(
+            text, parse(text),
+            {indexOf(parse(text), "BODY", "LeftThigh"), indexOf(parse(text), "JOINT", "LeftHip")},
+            {});
         QVERIFY2(plan.problem.empty(), plan.problem.c_str());
         const ModelDescription m = parse(plan.text);
         const JointDescription *left = nullptr, *right = nullptr;
@@ -326,12 +330,15 @@ private slots:
                                 std::abs(rj->angle() + lj->angle())});
             QVERIFY2((r->position() - M * l->position()).norm() < tolerance,
                      qPrintable(QString("step %1").arg(step)));
-            QVERIFY((r->orientation().toRotationMatrix() -
-                     M * l->orientation().toRotationMatrix() * M)
-                        .cwiseAbs()
-                        .maxCoeff() < tolerance);
+            QVERIFY(
+                (r->orientation().toRotationMatrix() - M * l->orientation().toRotationMatrix() * M)
+                    .cwiseAbs()
+                    .maxCoeff() < tolerance);
             QVERIFY2(std::abs(rj->angle() + lj->angle()) < tolerance,
-                     qPrintable(QString("step %1: %2 %3").arg(step).arg(lj->angle(), 0, 'g', 17).arg(rj->angle(), 0, 'g', 17)));
+                     qPrintable(QString("step %1: %2 %3")
+                                    .arg(step)
+                                    .arg(lj->angle(), 0, 'g', 17)
+                                    .arg(rj->angle(), 0, 'g', 17)));
             QVERIFY(std::abs(rq->strap().length() - lq->strap().length()) < tolerance);
             QVERIFY(std::abs(rh->strap().length() - lh->strap().length()) < tolerance);
             QVERIFY2(std::abs(rq->tension() - lq->tension()) < 1e-4 * (1 + lq->tension()),
@@ -357,7 +364,8 @@ private slots:
     void graphicFileIsTheNamedFileOrTheMeshMirrored()
     {
         QTemporaryDir dir;
-        const QString cube = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+        const QString cube =
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
         for (const char *name : {"BoneLeftArm.obj", "BoneRightArm.obj", "LeftHand.obj"}) {
             QFile f(dir.filePath(name));
             QVERIFY(f.open(QIODevice::WriteOnly));
@@ -396,11 +404,15 @@ private slots:
     // the patterns that repeat, refused with the reason for those that do not.
     void driversTakeThePhaseOffset()
     {
-        const std::string muscles = std::string(R"(<BODY ID="Trunk" Mass="30" MOI="1 2 3 0 0 0" Position="0 0 1" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
-<MUSCLE ID="LeftM" )") + kMuscle +
-                                    R"( Strap="TwoPoint" OriginBodyID="Trunk" Origin="Trunk 0 0.1 0" InsertionBodyID="World" Insertion="0 0.2 0"/>
-<MUSCLE ID="RightM" )" + kMuscle +
-                                    R"( Strap="TwoPoint" OriginBodyID="Trunk" Origin="Trunk 0 -0.1 0" InsertionBodyID="World" Insertion="0 -0.2 0"/>
+        const std::string muscles =
+            std::string(
+                R"(<BODY ID="Trunk" Mass="30" MOI="1 2 3 0 0 0" Position="0 0 1" Quaternion="1 0 0 0" LinearVelocity="0 0 0" AngularVelocity="0 0 0"/>
+<MUSCLE ID="LeftM" )") +
+            kMuscle +
+            R"( Strap="TwoPoint" OriginBodyID="Trunk" Origin="Trunk 0 0.1 0" InsertionBodyID="World" Insertion="0 0.2 0"/>
+<MUSCLE ID="RightM" )" +
+            kMuscle +
+            R"( Strap="TwoPoint" OriginBodyID="Trunk" Origin="Trunk 0 -0.1 0" InsertionBodyID="World" Insertion="0 -0.2 0"/>
 )";
         const std::string text = trunkModel(
             muscles +
@@ -554,13 +566,14 @@ private slots:
         double largest = 0;
         for (const MirroredElement &m : plan.elements) {
             const XmlElement &right = original.document.elements[*m.counterpart];
-            const std::string rightText =
-                utf16.mid(qsizetype(right.range.begin), qsizetype(right.range.end - right.range.begin))
-                    .toStdString();
+            const std::string rightText = utf16
+                                              .mid(qsizetype(right.range.begin),
+                                                   qsizetype(right.range.end - right.range.begin))
+                                              .toStdString();
             const QString differ =
                 numbersDiffer(attributesOf(m.text), attributesOf(rightText), 1e-6, &largest);
-            QVERIFY2(differ.isEmpty(), qPrintable(QString::fromStdString(m.kind + " " + m.id + ": ") +
-                                                  differ));
+            QVERIFY2(differ.isEmpty(),
+                     qPrintable(QString::fromStdString(m.kind + " " + m.id + ": ") + differ));
         }
         qInfo("largest difference from the original Right elements: %g", largest);
 

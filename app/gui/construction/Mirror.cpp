@@ -34,7 +34,8 @@ std::optional<size_t> selectedIndex(const XmlDocument &doc, const SelectedElemen
             return size_t(selected.index);
     }
     for (size_t i = 0; i < doc.elements.size(); ++i)
-        if (q(doc.elements[i].name) == selected.kind && q(elementIdOf(doc.elements[i])) == selected.id)
+        if (q(doc.elements[i].name) == selected.kind &&
+            q(elementIdOf(doc.elements[i])) == selected.id)
             return i;
     return std::nullopt;
 }
@@ -64,8 +65,8 @@ QString listed(const QStringList &names, int most = 8)
 
 } // namespace
 
-MirrorDialog::MirrorDialog(const MirrorOptions &options, const QString &title,
-                           const QString &what, bool written, QWidget *parent)
+MirrorDialog::MirrorDialog(const MirrorOptions &options, const QString &title, const QString &what,
+                           bool written, QWidget *parent)
     : QDialog(parent), m_base(options)
 {
     setObjectName("MirrorDialog");
@@ -142,8 +143,8 @@ MirrorOptions MirrorDialog::options() const
 void MirrorDialog::accept()
 {
     const MirrorOptions o = options();
-    if (o.left.empty() || o.right.empty() || o.left == o.right ||
-        tokenize(o.left).size() != 1 || tokenize(o.right).size() != 1) {
+    if (o.left.empty() || o.right.empty() || o.left == o.right || tokenize(o.left).size() != 1 ||
+        tokenize(o.right).size() != 1) {
         QMessageBox::warning(this, windowTitle(),
                              "The Left and Right strings must be two different parts of IDs, "
                              "without spaces.");
@@ -213,8 +214,7 @@ bool MirrorCommand::run(bool everyLeft)
     std::optional<size_t> chosen;
     QString what;
     if (!everyLeft) {
-        const auto selected =
-            m_editingHooks.selected ? m_editingHooks.selected() : std::nullopt;
+        const auto selected = m_editingHooks.selected ? m_editingHooks.selected() : std::nullopt;
         chosen = selected ? selectedIndex(doc, *selected) : std::nullopt;
         if (!chosen) {
             QMessageBox::information(m_parent, title,
@@ -267,15 +267,14 @@ bool MirrorCommand::run(bool everyLeft)
         for (const auto &m : plan.elements)
             if (m.counterpart)
                 replaced << q(m.kind + " " + m.id);
-        const QString question =
-            plan.replaced() == 1
-                ? replaced.front() + " already exists."
-                : QString("%1 of the mirrored elements exist already: %2.")
-                      .arg(plan.replaced())
-                      .arg(listed(replaced));
-        const auto answer = QMessageBox::question(
-            m_parent, title, question + "\n\nReplace them with the mirrors?",
-            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        const QString question = plan.replaced() == 1
+                                     ? replaced.front() + " already exists."
+                                     : QString("%1 of the mirrored elements exist already: %2.")
+                                           .arg(plan.replaced())
+                                           .arg(listed(replaced));
+        const auto answer =
+            QMessageBox::question(m_parent, title, question + "\n\nReplace them with the mirrors?",
+                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
         if (answer != QMessageBox::Yes)
             return false;
     }
@@ -283,9 +282,10 @@ bool MirrorCommand::run(bool everyLeft)
     QList<TextEdit> edits;
     for (const TextReplacement &r : plan.edits)
         edits.append({int(r.range.begin), int(r.range.end - r.range.begin), q(r.text)});
-    const QString name = plan.elements.size() == 1
-                             ? q("Mirror " + plan.elements[0].kind + " " + plan.elements[0].sourceId)
-                             : QString("Mirror %1 Elements").arg(plan.elements.size());
+    const QString name =
+        plan.elements.size() == 1
+            ? q("Mirror " + plan.elements[0].kind + " " + plan.elements[0].sourceId)
+            : QString("Mirror %1 Elements").arg(plan.elements.size());
     if (!m_editing->makeEdits(edits, name, text))
         return false;
     QString said = QString("%1: %2 made, %3 replaced")
