@@ -510,6 +510,30 @@ private slots:
         QCOMPARE(again.text, plan.text);
     }
 
+    // A model without IOCONTROL gets one, after the root's start tag, naming the sides and
+    // the axis chosen (and nothing else: OldStyleInputs stays as it was).
+    void ioControlIsMadeWhenThereIsNone()
+    {
+        std::string text = oneSidedModel();
+        const std::string io = "<IOCONTROL OldStyleInputs=\"false\"/>\n";
+        text.erase(text.find(io), io.size());
+        const ModelDescription d = parse(text);
+        QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
+        MirrorOptions o;
+        o.axis = 2; // a model whose sides lie across z, say
+        const MirrorPlan plan = planMirror(text, d, {indexOf(d, "BODY", "LeftThigh")}, o);
+        QVERIFY2(plan.problem.empty(), plan.problem.c_str());
+        QVERIFY2(plan.text.find("<GAITSYMODE>\n<IOCONTROL SanityCheckLeft=\"Left\" "
+                                "SanityCheckRight=\"Right\" SanityCheckAxis=\"z\"/>\n<GLOBAL") !=
+                     std::string::npos,
+                 plan.text.c_str());
+        const ModelDescription m = parse(plan.text);
+        QCOMPARE(m.sanityCheckAxis, std::string("z"));
+        QVERIFY((m.findBody("RightThigh")->position -
+                 Mirror(2).point(m.findBody("LeftThigh")->position))
+                    .norm() < 1e-15);
+    }
+
     // Old-style inputs: bare numbers in the joint's first body's frame, which here is the
     // trunk (its own mirror, turned and off the plane): written bare again, in the same frame.
     void oldStyleBareNumbersStayInTheirBodysFrame()
