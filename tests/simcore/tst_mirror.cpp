@@ -1,9 +1,11 @@
 // Mirroring (config/Mirror.h, config/MirrorElements.h): the reflection of each kind of value
 // worked by hand, mirrored elements as text, a mirrored side that moves as the mirror image of
 // the original, and the shared chimpanzee's left side mirrored over its right.
+#include "SchemaExamples.h"
 #include "TestModels.h"
 #include "TestRegistry.h"
 
+#include "config/AttributeSchema.h"
 #include "config/Mirror.h"
 #include "config/MirrorElements.h"
 #include "config/StringGrammar.h"
@@ -19,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <set>
 
 using namespace gaitsym;
 using namespace gaitsym::test;
@@ -558,6 +561,74 @@ private slots:
         QVERIFY((right->anchor - Mirror(1).point(left->anchor)).norm() < 1e-12);
         QVERIFY(tokenize(attributesOf(plan.elements[1].text)["HingeAnchor"]).size() == 3);
         QVERIFY2(mismatches(m).empty(), m.diagnostics.formatAll().c_str());
+    }
+
+    // Every type (and strap) of every kind mirrored, written from the schema's examples with
+    // every attribute (the first of each group's alternatives): the mirror loads, and mirrored
+    // again it gives the original's numbers back (a reflection is its own inverse).
+    void everyTypeMirrorsBackToItself()
+    {
+        std::string global = globalElement();
+        global.replace(global.find("\"Ball\""), 6, "\"Thigh\"");
+        int cases = 0;
+        for (const ElementDescription &e : elementDescriptions()) {
+            if (!isMirrorable(e.name))
+                continue;
+            const std::vector<std::string> none = {""};
+            for (const auto &type : e.types.empty() ? none : e.types)
+                for (const auto &strap : e.straps.empty() ? none : e.straps) {
+                    std::set<std::string> others; // the groups' other alternatives
+                    for (const AttributeGroup *g : groupsFor(e, type, strap))
+                        for (size_t k = 1; k < g->alternatives.size(); ++k)
+                            for (const auto &name : g->alternatives[k])
+                                others.insert(name);
+                    for (const AttributeGroup *g : groupsFor(e, type, strap))
+                        for (const auto &name : g->alternatives[0])
+                            others.erase(name);
+                    std::string element = "<" + e.name;
+                    for (const AttributeDescription *a : attributesFor(e, type, strap)) {
+                        if (others.count(a->name) || a->name == "GraphicFile")
+                            continue;
+                        std::string value = a->name == "Type"    ? type
+                                            : a->name == "Strap" ? strap
+                                            : a->name == "ID"    ? "Left" + a->example
+                                                                 : a->example;
+                        element += " " + attributeName(a->name) + "=\"" + value + "\"";
+                    }
+                    element += "/>\n";
+                    const std::string what = element.substr(0, 60);
+                    const std::string text =
+                        model(std::string(kSchemaExamplePrelude) + element, global);
+                    const ModelDescription d = parse(text);
+                    QVERIFY2(!d.diagnostics.hasErrors(),
+                             (what + ": " + d.diagnostics.formatAll()).c_str());
+                    const size_t index = d.document.elements.size() - 1;
+                    MirrorOptions o;
+                    o.drivers = true;
+                    std::string problem;
+                    const auto once = mirroredElementText(text, d, index, o, {index}, problem);
+                    if (type == "Step") { // no cycle to shift
+                        QVERIFY2(!once && problem.find("Step driver") != std::string::npos,
+                                 problem.c_str());
+                        continue;
+                    }
+                    QVERIFY2(once, (what + ": " + problem).c_str());
+                    std::string mirroredText = text;
+                    mirroredText.replace(mirroredText.find(element), element.size(), *once + "\n");
+                    const ModelDescription m = parse(mirroredText);
+                    QVERIFY2(!m.diagnostics.hasErrors(),
+                             (*once + ": " + m.diagnostics.formatAll()).c_str());
+                    const auto twice =
+                        mirroredElementText(mirroredText, m, index, o, {index}, problem);
+                    QVERIFY2(twice, (*once + ": " + problem).c_str());
+                    const QString differ =
+                        numbersDiffer(attributesOf(*twice), attributesOf(element), 1e-12);
+                    QVERIFY2(differ.isEmpty(), qPrintable(QString::fromStdString(*twice) + differ));
+                    ++cases;
+                }
+        }
+        qInfo("%d element types mirrored there and back", cases);
+        QVERIFY(cases > 20);
     }
 
     // The test: the shared chimpanzee with IOCONTROL's strings set, every Left body,
