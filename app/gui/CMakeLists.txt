@@ -1,5 +1,6 @@
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
+    construction/Markers.cpp
     construction/MeshImport.cpp
     EditorPanel.cpp
     editing/ElementDialog.cpp

@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "construction/Markers.h"
 #include "construction/MeshImport.h"
 #include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
@@ -247,6 +248,9 @@ void MainWindow::buildModelMenu()
     m_modelEditing->addActions(m_modelMenu);
     m_modelMenu->addSeparator();
     m_meshImport->addAction(m_modelMenu);
+    m_modelMenu->addSeparator();
+    // New Marker at Cursor, Move Marker to Cursor, and marker files.
+    m_markers->addActions(m_modelMenu);
     m_modelMenu->addSeparator();
     // Show or hide the selected element in the viewport: a view setting, not an edit.
     m_visibleAction = m_modelMenu->addAction("&Visible");
@@ -1178,6 +1182,15 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     importHooks.graphicsRoot = [this] { return m_preferences.graphicsPath; };
     m_meshImport = new MeshImport(m_modelEditing, m_editor, this, importHooks);
     connect(m_meshImport, &MeshImport::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    Markers::Hooks markerHooks;
+    markerHooks.modelFile = importHooks.modelFile;
+    markerHooks.graphicsRoot = importHooks.graphicsRoot;
+    markerHooks.cursor = hooks.dialogSetup;
+    markerHooks.selected = hooks.selected;
+    markerHooks.select = hooks.select;
+    m_markers = new Markers(m_modelEditing, m_editor, this, markerHooks);
+    connect(m_markers, &Markers::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
 }
 

@@ -29,6 +29,7 @@ namespace gaitsym::gui {
 
 class EditorPanel;
 class ElementTree;
+class Markers;
 class MeshImport;
 class ModelEditing;
 class PlotDock;
@@ -75,6 +76,7 @@ public:
     void newModel();
     ModelEditing *modelEditing() const { return m_modelEditing; }
     MeshImport *meshImport() const { return m_meshImport; }
+    Markers *markers() const { return m_markers; }
     // Writes the model state; returns the error, or an empty string.
     QString saveModelState(const QString &path, bool world);
     // The viewport's picture as PNG (temporary file, then renamed).
@@ -221,6 +223,7 @@ private:
     QString m_newModelFolder;
     ModelEditing *m_modelEditing = nullptr;
     MeshImport *m_meshImport = nullptr;
+    Markers *m_markers = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;
     // ModelEditing's commands, and the Undo and Redo named after their steps.

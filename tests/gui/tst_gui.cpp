@@ -831,6 +831,7 @@ int runEditingTests(int argc, char **argv); // tst_editing.cpp
 int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
 int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 int runConstructionTests(int argc, char **argv); // tst_construction.cpp
+int runMarkerTests(int argc, char **argv);       // tst_markers.cpp
 
 int main(int argc, char **argv)
 {
@@ -860,6 +861,8 @@ int main(int argc, char **argv)
         result |= runModelBuildingTests(argc, argv);
     if (wanted("TestConstruction"))
         result |= runConstructionTests(argc, argv);
+    if (wanted("TestMarkers"))
+        result |= runMarkerTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;

@@ -149,6 +149,13 @@ struct ElementDialog::Private {
     // not stop OK, so that a file can be mended one value at a time.
     std::set<std::string> originalErrors;
     std::map<std::string, scene::Pose> startPoses; // bodies at the model's start, by ID
+    // The model's markers at its start, for points and axes taken from them.
+    struct MarkerPoint {
+        QString id, body;
+        Eigen::Vector3d world;
+    };
+    std::vector<MarkerPoint> markers;
+    bool hasMarkers = false; // the text has a MARKER element
 
     // The element's attributes by name, in any case (as the parser reads them).
     const XmlAttribute *originalAttribute(const QString &attribute) const
@@ -189,6 +196,8 @@ ElementDialog::ElementDialog(ElementDialogSetup setup, QWidget *parent)
     if (d->setup.elementIndex >= 0 && size_t(d->setup.elementIndex) < d->document.elements.size())
         d->element = &d->document.elements[size_t(d->setup.elementIndex)];
     d->name = d->element ? q(d->element->name) : d->setup.elementName;
+    d->hasMarkers = std::any_of(d->document.elements.begin(), d->document.elements.end(),
+                                [](const XmlElement &e) { return e.name == "MARKER"; });
     d->description = findElementDescription(s(d->name));
     setObjectName("ElementDialog");
     setWindowTitle(d->element ? ("Edit " + d->name + " " + q(elementIdOf(*d->element))).trimmed()
@@ -545,11 +554,36 @@ void ElementDialog::buildForm()
                     return f.description->kind == ValueKind::Point &&
                            frameBodyAttribute(d->name, f.name) == frameBodyAttribute(d->name, name);
                 });
-            if (a->kind == ValueKind::Point || direction) {
+            // Points in metres (not velocities) and axes can be taken from markers too.
+            const bool fromMarkers = (a->kind == ValueKind::Point && a->unit == "m") ||
+                                     a->kind == ValueKind::Direction;
+            if (a->kind == ValueKind::Point || direction || fromMarkers) {
                 auto *row = new QWidget(d->formHost);
                 auto *h = new QHBoxLayout(row);
                 h->setContentsMargins(0, 0, 0, 0);
                 h->addWidget(widget, 1);
+                fieldWidget = row;
+                if (fromMarkers) {
+                    const bool axis = a->kind == ValueKind::Direction;
+                    auto *marker = new QToolButton(row);
+                    marker->setText(axis ? "From Markers…" : "From Marker…");
+                    marker->setObjectName(name + "FromMarker");
+                    marker->setEnabled(d->hasMarkers);
+                    QString markerTip = axis ? "The direction from one marker to another"
+                                             : "A marker's position (its coordinates are copied)";
+                    if (!d->hasMarkers)
+                        markerTip += " (the model has no markers yet: Model ▸ New Marker at "
+                                     "Cursor makes one)";
+                    marker->setToolTip(markerTip);
+                    auto *line = static_cast<QLineEdit *>(widget);
+                    connect(marker, &QToolButton::clicked, this,
+                            [this, line, name, axis] { useMarkers(line, name, axis); });
+                    h->addWidget(marker);
+                }
+            }
+            if (a->kind == ValueKind::Point || direction) {
+                auto *h = static_cast<QHBoxLayout *>(fieldWidget->layout());
+                auto *row = fieldWidget;
                 auto *use = new QToolButton(row);
                 use->setText("Use Cursor");
                 use->setObjectName(name + "UseCursor");
@@ -573,8 +607,7 @@ void ElementDialog::buildForm()
                 if (!d->setup.cursor)
                     useTip += " (Shift + click a body in the view to place the cursor first)";
                 use->setToolTip(useTip);
-                h->addWidget(use);
-                fieldWidget = row;
+                h->insertWidget(1, use);
             }
             auto *cell = new QWidget(d->formHost);
             auto *v = new QVBoxLayout(cell);
@@ -789,6 +822,10 @@ void ElementDialog::check()
     d->startPoses.clear();
     for (const BodyDescription &b : model.bodies)
         d->startPoses[b.id] = scene::Pose{b.position, b.orientation};
+    d->markers.clear();
+    for (const MarkerDescription &m : model.markers)
+        d->markers.push_back({q(m.id), m.bodyID.empty() ? QString("World") : q(m.bodyID),
+                              m.worldPosition});
 
     // Forms that GaitSym 2014 reads differently are not written.
     d->ownProblems.clear();
@@ -914,6 +951,57 @@ void ElementDialog::check()
     }
 }
 
+QString ElementDialog::frameBodyOf(const QString &attribute, const QString &fallback) const
+{
+    const QString bodyAttribute = frameBodyAttribute(d->name, attribute);
+    QString body = bodyAttribute.isEmpty() ? QString() : d->fieldValue(bodyAttribute);
+    // A via point's body in its other spelling (ViaPoint0BodyID).
+    if (body.isEmpty() && bodyAttribute.startsWith("ViaPointBody"))
+        body = d->fieldValue("ViaPoint" + bodyAttribute.mid(12) + "BodyID");
+    return body.isEmpty() ? fallback : body;
+}
+
+QString ElementDialog::valueText(const QString &attribute, const Eigen::Vector3d &value,
+                                 bool bodyFrame, bool direction, const QString &fallback,
+                                 int digits) const
+{
+    auto format = [digits](Eigen::Vector3d v) {
+        if (digits <= 0)
+            return q(formatVector(v));
+        // A coordinate that is only a conversion's rounding (1e-17 for a 0 in a turned frame)
+        // is 0.
+        const double noise = 1e-15 * v.norm();
+        for (int i = 0; i < 3; ++i)
+            if (std::abs(v[i]) < noise)
+                v[i] = 0;
+        return QString::number(v.x() + 0.0, 'g', digits) + " " +
+               QString::number(v.y() + 0.0, 'g', digits) + " " +
+               QString::number(v.z() + 0.0, 'g', digits);
+    };
+    const QString body = frameBodyOf(attribute, fallback);
+    const bool plain = d->oldStyle && plainNumbersInOldStyle(d->name, attribute);
+    auto it = d->startPoses.find(s(body));
+    const scene::Pose *pose = it == d->startPoses.end() ? nullptr : &it->second;
+    // In a body's frame: a point relative to its origin, a direction turned only.
+    auto inFrame = [&](const scene::Pose &p) -> Eigen::Vector3d {
+        return p.orientation.conjugate() *
+               (direction ? value : Eigen::Vector3d(value - p.position));
+    };
+    if (plain) {
+        // Old style: plain numbers in the frame of the element's body.
+        if (pose)
+            return format(inFrame(*pose));
+        if (body == "World" || body.isEmpty())
+            return format(value);
+        return {};
+    }
+    if (bodyFrame && pose)
+        return body + " " + format(inFrame(*pose));
+    if (!bodyFrame)
+        return format(value);
+    return {};
+}
+
 void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame,
                               bool direction)
 {
@@ -931,16 +1019,6 @@ void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bo
         auto it = d->startPoses.find(s(id));
         return it == d->startPoses.end() ? nullptr : &it->second;
     };
-    auto bodyOf = [&](const QString &field) {
-        const QString bodyAttribute = frameBodyAttribute(d->name, field);
-        QString body = bodyAttribute.isEmpty() ? QString() : d->fieldValue(bodyAttribute);
-        // A via point's body in its other spelling (ViaPoint0BodyID).
-        if (body.isEmpty() && bodyAttribute.startsWith("ViaPointBody"))
-            body = d->fieldValue("ViaPoint" + bodyAttribute.mid(12) + "BodyID");
-        return body.isEmpty() ? d->setup.cursorBody : body;
-    };
-    const QString body = bodyOf(attribute);
-    const bool plain = d->oldStyle && plainNumbersInOldStyle(d->name, attribute);
 
     Eigen::Vector3d value = world;
     if (direction) {
@@ -957,7 +1035,7 @@ void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bo
                 frame = poseOf(q(tokens[0]));
                 tokens.erase(tokens.begin());
             } else if (d->oldStyle && plainNumbersInOldStyle(d->name, f.name)) {
-                frame = poseOf(bodyOf(f.name));
+                frame = poseOf(frameBodyOf(f.name, d->setup.cursorBody));
             }
             std::vector<double> numbers;
             for (const auto &t : tokens)
@@ -973,25 +1051,99 @@ void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bo
             return;
         value = (world - *from).normalized();
     }
-    // In a body's frame: a point relative to its origin, a direction turned only.
-    auto inFrame = [&](const scene::Pose &pose) -> Eigen::Vector3d {
-        return pose.orientation.conjugate() *
-               (direction ? value : Eigen::Vector3d(value - pose.position));
+    const QString text =
+        valueText(attribute, value, bodyFrame, direction, d->setup.cursorBody, 0);
+    if (text.isEmpty())
+        return;
+    line->setText(text);
+    d->checkTimer.start();
+}
+
+void ElementDialog::useMarkers(QLineEdit *line, const QString &attribute, bool direction)
+{
+    if (d->markers.empty())
+        return;
+    QDialog chooser(this);
+    chooser.setObjectName("MarkerChoiceDialog");
+    chooser.setWindowTitle(direction ? attribute + " from Two Markers"
+                                     : attribute + " from a Marker");
+    auto *layout = new QVBoxLayout(&chooser);
+    auto *intro = new QLabel(
+        direction ? "The direction from the first marker to the second, where they are at the "
+                    "model's start. Their coordinates are copied: the element does not refer to "
+                    "the markers."
+                  : "The marker's point at the model's start. Its coordinates are copied: the "
+                    "element does not refer to the marker.",
+        &chooser);
+    intro->setWordWrap(true);
+    layout->addWidget(intro);
+    auto *form = new QFormLayout;
+    auto markerBox = [&](const QString &name) {
+        auto *box = new QComboBox(&chooser);
+        box->setObjectName(name);
+        for (const auto &m : d->markers)
+            box->addItem(m.id + " (on " + m.body + ")", m.id);
+        return box;
+    };
+    QComboBox *first = markerBox(direction ? "FirstMarker" : "Marker");
+    QComboBox *second = nullptr;
+    form->addRow(direction ? "From:" : "Marker:", first);
+    if (direction) {
+        second = markerBox("SecondMarker");
+        second->setCurrentIndex(d->markers.size() > 1 ? 1 : 0);
+        form->addRow("To:", second);
+    }
+    auto *frame = new QComboBox(&chooser);
+    frame->setObjectName("Coordinates");
+    frame->addItem("World coordinates", "world");
+    frame->addItem("Its body's coordinates", "body");
+    frame->setCurrentIndex(1);
+    form->addRow("Written in:", frame);
+    layout->addLayout(form);
+    auto *problem = new QLabel(&chooser);
+    problem->setObjectName("MarkerChoiceProblem");
+    problem->setWordWrap(true);
+    problem->setStyleSheet("color: #b00020");
+    problem->hide();
+    layout->addWidget(problem);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &chooser);
+    layout->addWidget(buttons);
+    connect(buttons, &QDialogButtonBox::rejected, &chooser, &QDialog::reject);
+
+    auto markerOf = [this](const QComboBox *box) {
+        const QString id = box->currentData().toString();
+        for (const auto &m : d->markers)
+            if (m.id == id)
+                return m;
+        return d->markers.front();
     };
     QString text;
-    const scene::Pose *pose = poseOf(body);
-    if (plain) {
-        // Old style: plain numbers in the frame of the element's body.
-        if (pose)
-            text = q(formatVector(inFrame(*pose)));
-        else if (body == "World" || body.isEmpty())
-            text = q(formatVector(value));
-    } else if (bodyFrame && pose) {
-        text = body + " " + q(formatVector(inFrame(*pose)));
-    } else if (!bodyFrame) {
-        text = q(formatVector(value));
-    }
-    if (text.isEmpty())
+    connect(buttons, &QDialogButtonBox::accepted, &chooser, [&] {
+        const auto from = markerOf(first);
+        Eigen::Vector3d value = from.world;
+        if (direction) {
+            const auto to = markerOf(second);
+            if ((to.world - from.world).norm() == 0) {
+                problem->setText(from.id + " and " + to.id +
+                                 " are at the same point, so they give no direction: choose two "
+                                 "markers apart");
+                problem->show();
+                return;
+            }
+            value = (to.world - from.world).normalized();
+        }
+        const bool bodyFrame = frame->currentData().toString() == "body";
+        text = valueText(attribute, value, bodyFrame, direction, from.body, 15);
+        if (text.isEmpty()) {
+            problem->setText("The element's body " + frameBodyOf(attribute, from.body) +
+                             " is not in the model, so nothing can be written in its "
+                             "coordinates: choose world coordinates, or its body first");
+            problem->show();
+            return;
+        }
+        chooser.accept();
+    });
+    if (chooser.exec() != QDialog::Accepted || text.isEmpty())
         return;
     line->setText(text);
     d->checkTimer.start();

@@ -67,6 +67,17 @@ private:
     // The 3D cursor into a point field, or (direction) the direction from the element's first
     // point to it into an axis field: in world coordinates, or in the element's body's frame.
     void useCursor(QLineEdit *line, const QString &attribute, bool bodyFrame, bool direction);
+    // Asks for a marker (an axis: two, the direction from the first to the second) and the
+    // coordinates, and puts its point at the model's start into the field, converted as
+    // useCursor converts the cursor's.
+    void useMarkers(QLineEdit *line, const QString &attribute, bool direction);
+    // The body whose frame a field's value is in: its element's body for it, else `fallback`.
+    QString frameBodyOf(const QString &attribute, const QString &fallback) const;
+    // A point (or a direction) in world coordinates as the field writes it: in world
+    // coordinates, or in the frame of its body (`fallback` when the element names none), with
+    // plain numbers where OldStyleInputs reads them so; empty when it cannot be written.
+    QString valueText(const QString &attribute, const Eigen::Vector3d &value, bool bodyFrame,
+                      bool direction, const QString &fallback, int digits) const;
     struct Private;
     std::unique_ptr<Private> d;
 };

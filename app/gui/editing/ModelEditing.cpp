@@ -46,8 +46,16 @@ int findElement(const XmlDocument &document, const SelectedElement &element)
     return -1;
 }
 
-// The edit that gives an attribute of an element this value: its value replaced, or the
-// attribute added after the last one.
+QString attributeValue(const XmlElement &element, const QString &name)
+{
+    for (const XmlAttribute &a : element.attributes)
+        if (q(a.name) == name)
+            return q(a.value);
+    return {};
+}
+
+} // namespace
+
 TextEdit attributeEdit(const XmlElement &element, const QString &name, const QString &value)
 {
     for (const XmlAttribute &a : element.attributes)
@@ -59,16 +67,6 @@ TextEdit attributeEdit(const XmlElement &element, const QString &name, const QSt
                                 : element.attributes.back().valueRange.end + 1;
     return {int(at), 0, " " + name + "=\"" + xmlAttributeValue(value) + "\""};
 }
-
-QString attributeValue(const XmlElement &element, const QString &name)
-{
-    for (const XmlAttribute &a : element.attributes)
-        if (q(a.name) == name)
-            return q(a.value);
-    return {};
-}
-
-} // namespace
 
 QList<TextEdit> firstBodyEdits(const XmlDocument &document, const QString &text,
                                const QString &bodyId)

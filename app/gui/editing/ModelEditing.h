@@ -35,6 +35,10 @@ struct SelectedElement {
 QList<TextEdit> firstBodyEdits(const XmlDocument &document, const QString &text,
                                const QString &bodyId);
 
+// The edit that gives an attribute of an element this value: its value replaced (the name
+// compared as written), or the attribute added after the last one.
+TextEdit attributeEdit(const XmlElement &element, const QString &name, const QString &value);
+
 // Why the commands cannot work on a model text (it is not well-formed XML, or not a GAITSYMODE
 // document), in words for the user; empty when they can.
 QString modelTextProblem(const QString &text);
