@@ -61,11 +61,16 @@ const char *const kMarkerLines = R"xml(  <MARKER ID="Hip" BodyID="Thigh" Positio
 
 const char *const kTail = "</GAITSYMODE>\n";
 
-// The model with its four markers, or without any (a fresh model to import into).
-QString writeModel(const QTemporaryDir &dir, bool withMarkers, const QString &name)
+// The model with its four markers, or without any (a fresh model to import into); with
+// OldStyleInputs, GaitSym 2014's default, joint anchors and axes are plain numbers in Body1's
+// frame.
+QString writeModel(const QTemporaryDir &dir, bool withMarkers, const QString &name,
+                   bool oldStyle = false)
 {
     const QString path = dir.filePath(name);
     QByteArray text = kHead;
+    if (oldStyle)
+        text.replace("OldStyleInputs=\"false\"", "OldStyleInputs=\"true\"");
     if (withMarkers)
         text += kMarkerLines;
     text += kTail;
@@ -593,6 +598,12 @@ private slots:
                                      << "column MarkerID";
         QTest::newRow("header") << QByteArray() << ":1:" << "column Frame";
         QTest::newRow("quote") << good + "\"Bad,Thigh,body,0,0,0\n" << ":3:" << "quote";
+        QTest::newRow("long ID") << good + QByteArray(300, 'A') + ",Thigh,body,0,0,0\n" << ":3:"
+                                 << "column MarkerID";
+        QTest::newRow("huge fields") << QByteArray(100000, '7') + ",Thigh," +
+                                            QByteArray(100000, 'b') + ",0,0," +
+                                            QByteArray(100000, 'z') + "\n"
+                                     << ":2:" << "column Frame";
     }
 
     void aBadRowImportsNothing()
@@ -614,6 +625,7 @@ private slots:
         QVERIFY2(told.contains("Nothing was imported"), qPrintable(told));
         QVERIFY2(told.contains(csv + line), qPrintable(told));
         QVERIFY2(told.contains(column), qPrintable(told));
+        QVERIFY2(told.size() < 2000, qPrintable(told.left(2000))); // no field quoted whole
         QCOMPARE(w.editor()->toPlainText(), before);
         QVERIFY(!findAction(w, "Undo Import Marker Good from bad.csv"));
     }
@@ -688,6 +700,36 @@ private slots:
         QVERIFY2(near(v, direction, &message), qPrintable(message));
         QVERIFY2(splitPoint(bodyAxis, body, v) && body == "Thigh", qPrintable(bodyAxis));
         QVERIFY2(near(kThighOrientation * v, direction, &message), qPrintable(message));
+    }
+
+    // Where OldStyleInputs is in force, GaitSym 2014 reads a hinge's anchor and axis as plain
+    // numbers in Body1's frame: a marker's point and two markers' direction are written so.
+    void oldStyleInputsGetBody1sCoordinates()
+    {
+        MainWindow &w = *m_window;
+        const QString model = writeModel(m_dir, true, "old-style.xml", true);
+        QVERIFY(open(w, model));
+        const ModelDescription parsed = parsedText(w);
+        const Eigen::Vector3d kneeTop = markerOf(parsed, "KneeTop")->worldPosition;
+        const Eigen::Vector3d hip = markerOf(parsed, "Hip")->worldPosition;
+        QStringList errors;
+        QString anchor, axis;
+        auto answered = whenModalNamed("ElementDialog", [&](QWidget *modal) {
+            anchor = fieldFromMarkers(modal, "HingeAnchor", {"KneeTop"}, "world", &errors);
+            axis = fieldFromMarkers(modal, "HingeAxis", {"Hip", "KneeTop"}, "world", &errors);
+            static_cast<QDialog *>(modal)->reject();
+        });
+        QVERIFY(trigger(w, "New JOINT…"));
+        QVERIFY(QTest::qWaitFor([&] { return *answered; }, 30000));
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join("\n")));
+        QString body, message;
+        Eigen::Vector3d v;
+        QVERIFY2(splitPoint(anchor, body, v) && body.isEmpty(), qPrintable(anchor));
+        QVERIFY2(near(v, kThighOrientation.conjugate() * (kneeTop - kThighPosition), &message),
+                 qPrintable(message));
+        QVERIFY2(splitPoint(axis, body, v) && body.isEmpty(), qPrintable(axis));
+        QVERIFY2(near(v, kThighOrientation.conjugate() * (kneeTop - hip).normalized(), &message),
+                 qPrintable(message));
     }
 
     // Two markers at one point give no direction: the chooser says so and writes nothing.

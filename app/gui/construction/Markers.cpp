@@ -82,6 +82,14 @@ std::optional<QStringList> splitCsvLine(const QString &line)
     return fields;
 }
 
+// A field as a message quotes it: "nothing" when empty, cut short when long.
+QString found(const QString &field)
+{
+    if (field.isEmpty())
+        return "nothing";
+    return "\"" + (field.size() > 40 ? field.left(40) + "…" : field) + "\"";
+}
+
 QString quotedForCsv(const QString &field)
 {
     if (!field.contains(',') && !field.contains('"'))
@@ -155,16 +163,15 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
     // The header, exactly (but for white space around the names).
     const auto header = lines.isEmpty() ? std::nullopt : splitCsvLine(lines.front());
     if (!header || header->join(',') != kMarkerCsvHeader) {
-        QString found = lines.isEmpty() || lines.front().trimmed().isEmpty()
-                            ? QString("an empty line")
-                            : "\"" + lines.front().left(80) + "\"";
+        const QString first = lines.isEmpty() ? QString() : lines.front().trimmed();
+        const QString what = first.isEmpty() ? QString("an empty line") : found(first);
         QString column;
         for (qsizetype i = 0; header && i < columns.size(); ++i)
             if (i >= header->size() || header->at(i) != columns[i]) {
                 column = columns[i];
                 break;
             }
-        error(1, column, "expected the header " + kMarkerCsvHeader + ", found " + found);
+        error(1, column, "expected the header " + kMarkerCsvHeader + ", found " + what);
         return result;
     }
 
@@ -206,8 +213,14 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
         bool good = true;
 
         // The ID: valid, once in the file, and a MARKER's or nobody's in the model.
-        if (const std::string problem = idProblem(noElements, "MARKER", s(row.id));
-            !problem.empty()) {
+        if (std::int64_t(s(row.id).size()) > ParseLimits().maxIdLength) {
+            error(line, "MarkerID",
+                  QString("expected an ID of at most %1 bytes, found %2 bytes")
+                      .arg(ParseLimits().maxIdLength)
+                      .arg(s(row.id).size()));
+            good = false;
+        } else if (const std::string problem = idProblem(noElements, "MARKER", s(row.id));
+                   !problem.empty()) {
             error(line, "MarkerID", "expected a marker ID: " + q(problem));
             good = false;
         } else if (auto seen = rowOf.find(row.id); seen != rowOf.end()) {
@@ -228,8 +241,7 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
         // The body: World or one of the model's, before the marker it would replace.
         if (row.bodyId != "World" && !bodies.count(row.bodyId)) {
             error(line, "BodyID",
-                  "expected World or a BODY of the model, found " +
-                      (row.bodyId.isEmpty() ? QString("nothing") : "\"" + row.bodyId + "\""));
+                  "expected World or a BODY of the model, found " + found(row.bodyId));
             good = false;
         } else if (row.replaces >= 0 && row.bodyId != "World" &&
                    bodyElements.count(row.bodyId) &&
@@ -252,7 +264,7 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
         } else if (frame == "body") {
             row.frame = MarkerFrame::Body;
         } else {
-            error(line, "Frame", "expected world or body, found \"" + fields->at(2) + "\"");
+            error(line, "Frame", "expected world or body, found " + found(fields->at(2)));
             good = false;
         }
 
@@ -262,8 +274,7 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
                 row.position[axis] = *x;
             } else {
                 error(line, columns[3 + axis],
-                      "expected a finite number, found " +
-                          (value.isEmpty() ? QString("nothing") : "\"" + value + "\""));
+                      "expected a finite number, found " + found(value));
                 good = false;
             }
         }
