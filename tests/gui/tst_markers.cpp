@@ -198,8 +198,7 @@ QString exportThroughMenu(MainWindow &w, const QString &path, MarkerFrame frame)
     const FileNamePrompts real = fileNamePrompts();
     fileNamePrompts().saveFileName = [path](QWidget *, const QString &, const QString &,
                                             const QString &) { return path; };
-    auto asked =
-        answerQuestion(frame == MarkerFrame::Body ? QMessageBox::Yes : QMessageBox::No);
+    auto asked = answerQuestion(frame == MarkerFrame::Body ? QMessageBox::Yes : QMessageBox::No);
     const bool triggered = trigger(w, "Export Markers to CSV…");
     fileNamePrompts() = real;
     if (!triggered)
@@ -323,7 +322,8 @@ class TestMarkers : public QObject {
         const int width = int(std::lround(v->width() * ratio));
         const int height = int(std::lround(v->height() * ratio));
         const Eigen::Vector2d device = camera.project(centre, width, height);
-        const QPoint click(int(std::floor(device.x() / ratio)), int(std::floor(device.y() / ratio)));
+        const QPoint click(int(std::floor(device.x() / ratio)),
+                           int(std::floor(device.y() / ratio)));
         QTest::mouseClick(v, Qt::LeftButton, Qt::ShiftModifier, click);
         return v->cursorPosition() && v->cursorBody() == body;
     }
@@ -505,13 +505,12 @@ private slots:
         QVERIFY(open(w, m_model));
         const ModelDescription original = parsedText(w);
         QCOMPARE(original.markers.size(), size_t(4));
-        const QString csv = m_dir.filePath(frame == int(MarkerFrame::Body) ? "body.csv"
-                                                                           : "world.csv");
+        const QString csv =
+            m_dir.filePath(frame == int(MarkerFrame::Body) ? "body.csv" : "world.csv");
         QFile::remove(csv);
         const QString exported = exportThroughMenu(w, csv, MarkerFrame(frame));
         QVERIFY2(exported.isEmpty(), qPrintable(exported));
-        const QStringList lines =
-            QString::fromUtf8(readFile(csv)).split('\n', Qt::SkipEmptyParts);
+        const QStringList lines = QString::fromUtf8(readFile(csv)).split('\n', Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), 5);
         QCOMPARE(lines[0], QString("MarkerID,BodyID,Frame,X,Y,Z"));
         if (frame == int(MarkerFrame::Body)) {
@@ -572,9 +571,9 @@ private slots:
         QCOMPARE(attributeOf(w, "MARKER", "Toe", "Position"), QString("Thigh 0.1 0 -0.2"));
         const ModelDescription model = parsedText(w);
         QVERIFY2(!model.diagnostics.hasErrors(), qPrintable(errorsOf(model)));
-        QVERIFY2(near(markerOf(model, "Knee")->worldPosition, Eigen::Vector3d(1.5, 2.25, 2),
-                      &message),
-                 qPrintable(message));
+        QVERIFY2(
+            near(markerOf(model, "Knee")->worldPosition, Eigen::Vector3d(1.5, 2.25, 2), &message),
+            qPrintable(message));
         QVERIFY(findAction(w, "Undo Import 2 Markers from rows.csv"));
     }
 
@@ -585,25 +584,44 @@ private slots:
         QTest::addColumn<QString>("line");
         QTest::addColumn<QString>("column");
         const QByteArray good = "Good,Thigh,body,0,0,0\n";
-        QTest::newRow("not a number") << good + "Bad,Thigh,body,0.1,abc,0\n" << ":3:" << "column Y";
-        QTest::newRow("infinite") << good + "Bad,Thigh,world,0.1,0,inf\n" << ":3:" << "column Z";
-        QTest::newRow("columns") << good + "Few,Thigh,body,0\n" << ":3:" << "expected 6 columns";
-        QTest::newRow("unknown body")
-            << good + "\nBad,Femur,body,0,0,0\n" << ":4:" << "column BodyID";
-        QTest::newRow("frame") << good + "Bad,Thigh,local,0,0,0\n" << ":3:" << "column Frame";
-        QTest::newRow("empty ID") << good + ",Thigh,body,0,0,0\n" << ":3:" << "column MarkerID";
-        QTest::newRow("duplicate ID") << good + good << ":3:" << "column MarkerID";
-        QTest::newRow("invalid ID") << "1st,Thigh,body,0,0,0\n" + good << ":2:" << "column MarkerID";
-        QTest::newRow("a body's ID") << good + "Shank,Thigh,body,0,0,0\n" << ":3:"
+        QTest::newRow("not a number") << good + "Bad,Thigh,body,0.1,abc,0\n"
+                                      << ":3:"
+                                      << "column Y";
+        QTest::newRow("infinite") << good + "Bad,Thigh,world,0.1,0,inf\n"
+                                  << ":3:"
+                                  << "column Z";
+        QTest::newRow("columns") << good + "Few,Thigh,body,0\n"
+                                 << ":3:"
+                                 << "expected 6 columns";
+        QTest::newRow("unknown body") << good + "\nBad,Femur,body,0,0,0\n"
+                                      << ":4:"
+                                      << "column BodyID";
+        QTest::newRow("frame") << good + "Bad,Thigh,local,0,0,0\n"
+                               << ":3:"
+                               << "column Frame";
+        QTest::newRow("empty ID") << good + ",Thigh,body,0,0,0\n"
+                                  << ":3:"
+                                  << "column MarkerID";
+        QTest::newRow("duplicate ID") << good + good << ":3:"
+                                      << "column MarkerID";
+        QTest::newRow("invalid ID") << "1st,Thigh,body,0,0,0\n" + good << ":2:"
+                                    << "column MarkerID";
+        QTest::newRow("a body's ID") << good + "Shank,Thigh,body,0,0,0\n"
+                                     << ":3:"
                                      << "column MarkerID";
-        QTest::newRow("header") << QByteArray() << ":1:" << "column Frame";
-        QTest::newRow("quote") << good + "\"Bad,Thigh,body,0,0,0\n" << ":3:" << "quote";
-        QTest::newRow("long ID") << good + QByteArray(300, 'A') + ",Thigh,body,0,0,0\n" << ":3:"
+        QTest::newRow("header") << QByteArray() << ":1:"
+                                << "column Frame";
+        QTest::newRow("quote") << good + "\"Bad,Thigh,body,0,0,0\n"
+                               << ":3:"
+                               << "quote";
+        QTest::newRow("long ID") << good + QByteArray(300, 'A') + ",Thigh,body,0,0,0\n"
+                                 << ":3:"
                                  << "column MarkerID";
-        QTest::newRow("huge fields") << QByteArray(100000, '7') + ",Thigh," +
-                                            QByteArray(100000, 'b') + ",0,0," +
-                                            QByteArray(100000, 'z') + "\n"
-                                     << ":2:" << "column Frame";
+        QTest::newRow("huge fields")
+            << QByteArray(100000, '7') + ",Thigh," + QByteArray(100000, 'b') + ",0,0," +
+                   QByteArray(100000, 'z') + "\n"
+            << ":2:"
+            << "column Frame";
     }
 
     void aBadRowImportsNothing()
@@ -672,15 +690,14 @@ private slots:
         QStringList errors;
         QString worldAnchor, bodyAnchor, worldAxis, bodyAxis, body1;
         auto answered = whenModalNamed("ElementDialog", [&](QWidget *modal) {
-            if (auto *type = modal->findChild<QComboBox *>("Type"); type &&
-                type->currentText() != "Hinge")
+            if (auto *type = modal->findChild<QComboBox *>("Type");
+                type && type->currentText() != "Hinge")
                 errors << "the new joint is a " + type->currentText();
             if (auto *b = modal->findChild<QComboBox *>("Body1ID"))
                 body1 = b->currentData().toString();
             worldAnchor = fieldFromMarkers(modal, "HingeAnchor", {"KneeTop"}, "world", &errors);
             bodyAnchor = fieldFromMarkers(modal, "HingeAnchor", {"KneeTop"}, "body", &errors);
-            worldAxis =
-                fieldFromMarkers(modal, "HingeAxis", {"Hip", "KneeTop"}, "world", &errors);
+            worldAxis = fieldFromMarkers(modal, "HingeAxis", {"Hip", "KneeTop"}, "world", &errors);
             bodyAxis = fieldFromMarkers(modal, "HingeAxis", {"Hip", "KneeTop"}, "body", &errors);
             static_cast<QDialog *>(modal)->reject();
         });

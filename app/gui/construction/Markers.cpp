@@ -27,7 +27,10 @@ namespace gaitsym::gui {
 namespace {
 
 // The header's column names, in order.
-QStringList columnNames() { return kMarkerCsvHeader.split(','); }
+QStringList columnNames()
+{
+    return kMarkerCsvHeader.split(',');
+}
 constexpr qint64 kMaxMarkerFileBytes = 16 * 1024 * 1024;
 constexpr int kMaxErrorsShown = 20;
 
@@ -243,8 +246,7 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
             error(line, "BodyID",
                   "expected World or a BODY of the model, found " + found(row.bodyId));
             good = false;
-        } else if (row.replaces >= 0 && row.bodyId != "World" &&
-                   bodyElements.count(row.bodyId) &&
+        } else if (row.replaces >= 0 && row.bodyId != "World" && bodyElements.count(row.bodyId) &&
                    bodyElements[row.bodyId] > size_t(row.replaces)) {
             const XmlElement &marker = document.elements[size_t(row.replaces)];
             const XmlElement &body = document.elements[bodyElements[row.bodyId]];
@@ -273,8 +275,7 @@ MarkerCsv readMarkerCsv(const QString &fileName, const QString &text, const XmlD
             if (auto x = parseNumber(s(value))) {
                 row.position[axis] = *x;
             } else {
-                error(line, columns[3 + axis],
-                      "expected a finite number, found " + found(value));
+                error(line, columns[3 + axis], "expected a finite number, found " + found(value));
                 good = false;
             }
         }
@@ -290,13 +291,15 @@ QString markerCsvText(const ModelDescription &model, MarkerFrame frame)
     QString text = kMarkerCsvHeader + "\n";
     for (const MarkerDescription &m : model.markers) {
         const QString body = m.bodyID.empty() ? QString("World") : q(m.bodyID);
-        const Eigen::Vector3d p =
-            withoutRounding(frame == MarkerFrame::World
-                                ? m.worldPosition
-                                : toLocal(poseOf(bodies, body), m.worldPosition));
-        QStringList fields = {quotedForCsv(q(m.id)), quotedForCsv(body),
+        const Eigen::Vector3d p = withoutRounding(
+            frame == MarkerFrame::World ? m.worldPosition
+                                        : toLocal(poseOf(bodies, body), m.worldPosition));
+        QStringList fields = {quotedForCsv(q(m.id)),
+                              quotedForCsv(body),
                               frame == MarkerFrame::World ? "world" : "body",
-                              markerNumber(p.x()), markerNumber(p.y()), markerNumber(p.z())};
+                              markerNumber(p.x()),
+                              markerNumber(p.y()),
+                              markerNumber(p.z())};
         text += fields.join(',') + "\n";
     }
     return text;
@@ -336,8 +339,8 @@ MarkerImportEdits markerImportEdits(const QString &modelText, const XmlDocument 
         // together after its last attribute.
         const XmlElement &marker = document.elements[size_t(row.replaces)];
         TextEdit appended;
-        for (const auto &[name, value] : AttributeList{{"BodyID", row.bodyId},
-                                                        {"Position", position}}) {
+        for (const auto &[name, value] :
+             AttributeList{{"BodyID", row.bodyId}, {"Position", position}}) {
             if (const XmlAttribute *a = attributeNamed(marker, name)) {
                 if (q(a->value) != value)
                     result.edits.append({int(a->valueRange.begin),
@@ -356,8 +359,9 @@ MarkerImportEdits markerImportEdits(const QString &modelText, const XmlDocument 
     if (!added.isEmpty() && at.position >= 0)
         result.edits.append({int(at.position), 0, added});
     const QString file = QFileInfo(fileName).fileName();
-    result.name = rows.size() == 1 ? "Import Marker " + rows.front().id + " from " + file
-                                   : QString("Import %1 Markers from %2").arg(rows.size()).arg(file);
+    result.name = rows.size() == 1
+                      ? "Import Marker " + rows.front().id + " from " + file
+                      : QString("Import %1 Markers from %2").arg(rows.size()).arg(file);
     return result;
 }
 
@@ -370,8 +374,7 @@ struct Markers::Model {
     BodyPoses bodies;
 };
 
-Markers::Markers(ModelEditing *editing, QPlainTextEdit *editor, QWidget *dialogParent,
-                 Hooks hooks)
+Markers::Markers(ModelEditing *editing, QPlainTextEdit *editor, QWidget *dialogParent, Hooks hooks)
     : QObject(dialogParent), m_editing(editing), m_editor(editor), m_parent(dialogParent),
       m_hooks(std::move(hooks))
 {
@@ -383,11 +386,9 @@ void Markers::addActions(QMenu *menu)
     QAction *create = menu->addAction("New &Marker at Cursor", QKeySequence("Ctrl+Shift+M"), this,
                                       &Markers::newMarkerAtCursor);
     create->setToolTip("A MARKER at the 3D cursor, on the body it was put on");
-    QAction *move =
-        menu->addAction("Mo&ve Marker to Cursor", this, &Markers::moveMarkerToCursor);
+    QAction *move = menu->addAction("Mo&ve Marker to Cursor", this, &Markers::moveMarkerToCursor);
     move->setToolTip("The selected marker to the 3D cursor; it stays on its body");
-    QAction *import =
-        menu->addAction("Import Markers from CSV…", this, &Markers::importMarkers);
+    QAction *import = menu->addAction("Import Markers from CSV…", this, &Markers::importMarkers);
     import->setToolTip("Markers from a file of rows " + kMarkerCsvHeader);
     QAction *exportAction =
         menu->addAction("Export Markers to CSV…", this, &Markers::exportMarkers);
@@ -473,10 +474,9 @@ bool Markers::newMarkerAtCursor()
     const Insertion at = insertionPoint(model->document, s(model->text), "MARKER", on);
     if (at.position < 0)
         return false;
-    const QString element =
-        elementText("MARKER", {{"ID", row.id},
-                               {"BodyID", body},
-                               {"Position", markerPositionValue(row, model->bodies)}});
+    const QString element = elementText(
+        "MARKER",
+        {{"ID", row.id}, {"BodyID", body}, {"Position", markerPositionValue(row, model->bodies)}});
     const QList<TextEdit> edits = {{int(at.position), 0, "\n" + q(at.indentation) + element}};
     if (!m_editing->makeEdits(edits, "New MARKER " + row.id + " at Cursor", model->text))
         return false;
@@ -511,8 +511,7 @@ bool Markers::moveMarkerToCursor()
         return false;
     }
     const XmlAttribute *bodyAttribute = attributeNamed(*marker, "BodyID");
-    const QString body =
-        bodyAttribute ? q(trim(bodyAttribute->value)) : QString();
+    const QString body = bodyAttribute ? q(trim(bodyAttribute->value)) : QString();
     if (body.isEmpty() || (body != "World" && !model->bodies.count(body))) {
         refuse(action, QString("MARKER %1 (line %2) is on no body the model has (BodyID \"%3\"): "
                                "correct its BodyID first.")
@@ -547,8 +546,8 @@ bool Markers::importMarkers()
 {
     const QString folder =
         m_hooks.modelFile ? QFileInfo(m_hooks.modelFile()).absolutePath() : QString();
-    const QString file = fileNamePrompts().openFileName(
-        m_parent, "Import markers from CSV", folder, "Marker files (*.csv);;All (*)");
+    const QString file = fileNamePrompts().openFileName(m_parent, "Import markers from CSV", folder,
+                                                        "Marker files (*.csv);;All (*)");
     return !file.isEmpty() && importFile(file);
 }
 
@@ -638,9 +637,9 @@ bool Markers::exportMarkers()
         return false;
     const QString modelFile = m_hooks.modelFile ? m_hooks.modelFile() : QString();
     const QFileInfo model(modelFile);
-    const QString suggested =
-        modelFile.isEmpty() ? QString("markers.csv")
-                            : model.absolutePath() + "/" + model.completeBaseName() + "-markers.csv";
+    const QString suggested = modelFile.isEmpty() ? QString("markers.csv")
+                                                  : model.absolutePath() + "/" +
+                                                        model.completeBaseName() + "-markers.csv";
     QString path = fileNamePrompts().saveFileName(m_parent, "Export markers to CSV", suggested,
                                                   "Marker files (*.csv);;All (*)");
     if (path.isEmpty())

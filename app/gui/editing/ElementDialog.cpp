@@ -555,8 +555,8 @@ void ElementDialog::buildForm()
                            frameBodyAttribute(d->name, f.name) == frameBodyAttribute(d->name, name);
                 });
             // Points in metres (not velocities) and axes can be taken from markers too.
-            const bool fromMarkers = (a->kind == ValueKind::Point && a->unit == "m") ||
-                                     a->kind == ValueKind::Direction;
+            const bool fromMarkers =
+                (a->kind == ValueKind::Point && a->unit == "m") || a->kind == ValueKind::Direction;
             if (a->kind == ValueKind::Point || direction || fromMarkers) {
                 auto *row = new QWidget(d->formHost);
                 auto *h = new QHBoxLayout(row);
@@ -824,8 +824,8 @@ void ElementDialog::check()
         d->startPoses[b.id] = scene::Pose{b.position, b.orientation};
     d->markers.clear();
     for (const MarkerDescription &m : model.markers)
-        d->markers.push_back({q(m.id), m.bodyID.empty() ? QString("World") : q(m.bodyID),
-                              m.worldPosition});
+        d->markers.push_back(
+            {q(m.id), m.bodyID.empty() ? QString("World") : q(m.bodyID), m.worldPosition});
 
     // Forms that GaitSym 2014 reads differently are not written.
     d->ownProblems.clear();
@@ -1051,8 +1051,7 @@ void ElementDialog::useCursor(QLineEdit *line, const QString &attribute, bool bo
             return;
         value = (world - *from).normalized();
     }
-    const QString text =
-        valueText(attribute, value, bodyFrame, direction, d->setup.cursorBody, 0);
+    const QString text = valueText(attribute, value, bodyFrame, direction, d->setup.cursorBody, 0);
     if (text.isEmpty())
         return;
     line->setText(text);
