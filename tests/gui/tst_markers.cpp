@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QTemporaryDir>
+#include <QTextCursor>
 #include <QTest>
 #include <QToolButton>
 #include <QTreeWidget>
@@ -546,6 +547,41 @@ private slots:
         // One step: Undo takes them all back.
         QVERIFY(trigger(w, "Undo Import 4 Markers from " + QFileInfo(csv).fileName()));
         QVERIFY(parsedText(w).markers.empty());
+    }
+
+    // Nothing to export, or a marker the parser cannot read: the user is told before any file
+    // is asked for, and nothing is written.
+    void exportRefusesWhatItCannotWrite()
+    {
+        MainWindow &w = *m_window;
+        const QString csv = m_dir.filePath("refused.csv");
+        QFile::remove(csv);
+        QVERIFY(open(w, m_fresh));
+        QString told;
+        auto asked = answerQuestion(QMessageBox::Ok, &told);
+        QVERIFY(trigger(w, "Export Markers to CSV…"));
+        QVERIFY(*asked);
+        QVERIFY2(told.contains("no markers"), qPrintable(told));
+
+        // Hip's BodyID typed into "Thighx", a body the model does not have.
+        QVERIFY(open(w, m_model));
+        const QString text = w.editor()->toPlainText();
+        const qsizetype at = text.indexOf("BodyID=\"Thigh\"", text.indexOf("ID=\"Hip\""));
+        QVERIFY(at > 0);
+        QTextCursor cursor = w.editor()->textCursor();
+        cursor.setPosition(int(at + QString("BodyID=\"Thigh").size()));
+        w.editor()->setTextCursor(cursor);
+        w.editor()->setFocus();
+        QTest::keyClicks(w.editor(), "x");
+        QVERIFY(w.editor()->toPlainText().contains("BodyID=\"Thighx\""));
+        asked = answerQuestion(QMessageBox::Ok, &told);
+        QVERIFY(trigger(w, "Export Markers to CSV…"));
+        QVERIFY(*asked);
+        const int line = int(text.left(at).count('\n')) + 1;
+        QVERIFY2(told.contains(QString("MARKER Hip (line %1) cannot be read").arg(line)) &&
+                     told.contains("Thighx"),
+                 qPrintable(told));
+        QVERIFY(!QFile::exists(csv));
     }
 
     // A world-frame row on the turned and moved shank lands at the body coordinates worked by

@@ -624,6 +624,8 @@ bool Markers::importFile(const QString &path)
 bool Markers::exportMarkers()
 {
     const QString action = "Export Markers to CSV";
+    if (!exportableModel(action))
+        return false;
     QMessageBox question(QMessageBox::Question, action,
                          "In which coordinates are the markers written?",
                          QMessageBox::Yes | QMessageBox::No | QMessageBox::Cancel, m_parent);
@@ -649,37 +651,49 @@ bool Markers::exportMarkers()
     return exportFile(path, answer == QMessageBox::Yes ? MarkerFrame::Body : MarkerFrame::World);
 }
 
-bool Markers::exportFile(const QString &path, MarkerFrame frame)
+std::optional<Markers::Model> Markers::exportableModel(const QString &action)
 {
-    const QString action = "Export Markers to CSV";
-    const auto model = readModel(action);
+    auto model = readModel(action);
     if (!model)
-        return false;
+        return std::nullopt;
     // Every MARKER of the text must have been read, or the file would silently lack it.
     std::set<std::string> read;
     for (const MarkerDescription &m : model->description.markers)
         read.insert(m.id);
-    for (const XmlElement &e : model->document.elements)
-        if (e.name == "MARKER" && !read.count(elementIdOf(e))) {
-            QString why;
-            for (const Diagnostic &d : model->description.diagnostics.items())
-                if (d.severity == Severity::Error && d.location.line == e.location.line)
-                    why = ": " + q(d.message);
-            refuse(action, QString("Nothing was written: MARKER %1 (line %2) cannot be read%3. "
-                                   "Correct it first.")
-                               .arg(q(elementIdOf(e)))
-                               .arg(e.location.line)
-                               .arg(why));
-            return false;
-        }
+    for (const XmlElement &e : model->document.elements) {
+        if (e.name != "MARKER" || read.count(elementIdOf(e)))
+            continue;
+        const int lastLine =
+            e.location.line +
+            int(model->text.mid(int(e.range.begin), int(e.range.end - e.range.begin)).count('\n'));
+        QString why;
+        for (const Diagnostic &d : model->description.diagnostics.items())
+            if (why.isEmpty() && d.severity == Severity::Error &&
+                d.location.line >= e.location.line && d.location.line <= lastLine)
+                why = ": " + q(d.message);
+        refuse(action, QString("Nothing was written: MARKER %1 (line %2) cannot be read%3. "
+                               "Correct it first.")
+                           .arg(q(elementIdOf(e)))
+                           .arg(e.location.line)
+                           .arg(why));
+        return std::nullopt;
+    }
     if (model->description.markers.empty()) {
         refuse(action, "Nothing was written: the model has no markers.");
-        return false;
+        return std::nullopt;
     }
+    return model;
+}
+
+bool Markers::exportFile(const QString &path, MarkerFrame frame)
+{
+    const auto model = exportableModel("Export Markers to CSV");
+    if (!model)
+        return false;
     QSaveFile file(path);
     const QByteArray bytes = markerCsvText(model->description, frame).toUtf8();
     if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        refuse(action, "Cannot write " + path + ": " + file.errorString());
+        refuse("Export Markers to CSV", "Cannot write " + path + ": " + file.errorString());
         return false;
     }
     emit message(QString("Exported %1 markers to %2 (%3 coordinates)")

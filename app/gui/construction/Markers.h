@@ -134,6 +134,8 @@ private:
     // The editor's text read and parsed, or nothing (the user told why) when it is not a model
     // text the commands can work on.
     std::optional<Model> readModel(const QString &action);
+    // The same, when its markers can be exported: every MARKER read, and one at least.
+    std::optional<Model> exportableModel(const QString &action);
     // The 3D cursor's point where its body is at the model's start, in world coordinates;
     // nothing (the user told) when there is no cursor.
     std::optional<Eigen::Vector3d> cursorAtStart(const Model &model, QString *body,
