@@ -997,6 +997,8 @@ QString ElementDialog::valueText(const QString &attribute, const Eigen::Vector3d
     }
     if (bodyFrame && pose)
         return body + " " + format(inFrame(*pose));
+    if (bodyFrame && body == "World")
+        return "World " + format(value); // the world's frame is its own
     if (!bodyFrame)
         return format(value);
     return {};
