@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "construction/Markers.h"
 #include "construction/MeshImport.h"
 #include "construction/Mirror.h"
 #include "editing/ElementTree.h"
@@ -249,6 +250,9 @@ void MainWindow::buildModelMenu()
     m_modelMenu->addSeparator();
     m_meshImport->addAction(m_modelMenu);
     m_mirror->addActions(m_modelMenu);
+    m_modelMenu->addSeparator();
+    // New Marker at Cursor, Move Marker to Cursor, and marker files.
+    m_markers->addActions(m_modelMenu);
     m_modelMenu->addSeparator();
     // Show or hide the selected element in the viewport: a view setting, not an edit.
     m_visibleAction = m_modelMenu->addAction("&Visible");
@@ -1184,6 +1188,14 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     m_mirror = new MirrorCommand(m_modelEditing, m_editor, this, hooks,
                                  {importHooks.modelFile, importHooks.graphicsRoot});
     connect(m_mirror, &MirrorCommand::message, this,
+    Markers::Hooks markerHooks;
+    markerHooks.modelFile = importHooks.modelFile;
+    markerHooks.graphicsRoot = importHooks.graphicsRoot;
+    markerHooks.cursor = hooks.dialogSetup;
+    markerHooks.selected = hooks.selected;
+    markerHooks.select = hooks.select;
+    m_markers = new Markers(m_modelEditing, m_editor, this, markerHooks);
+    connect(m_markers, &Markers::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
 }
 

@@ -29,6 +29,7 @@ namespace gaitsym::gui {
 
 class EditorPanel;
 class ElementTree;
+class Markers;
 class MeshImport;
 class MirrorCommand;
 class ModelEditing;
@@ -76,6 +77,7 @@ public:
     void newModel();
     ModelEditing *modelEditing() const { return m_modelEditing; }
     MeshImport *meshImport() const { return m_meshImport; }
+    Markers *markers() const { return m_markers; }
     // Writes the model state; returns the error, or an empty string.
     QString saveModelState(const QString &path, bool world);
     // The viewport's picture as PNG (temporary file, then renamed).
@@ -223,6 +225,7 @@ private:
     ModelEditing *m_modelEditing = nullptr;
     MeshImport *m_meshImport = nullptr;
     MirrorCommand *m_mirror = nullptr;
+    Markers *m_markers = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;
     // ModelEditing's commands, and the Undo and Redo named after their steps.
