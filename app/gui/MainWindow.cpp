@@ -1188,6 +1188,7 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     m_mirror = new MirrorCommand(m_modelEditing, m_editor, this, hooks,
                                  {importHooks.modelFile, importHooks.graphicsRoot});
     connect(m_mirror, &MirrorCommand::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
     Markers::Hooks markerHooks;
     markerHooks.modelFile = importHooks.modelFile;
     markerHooks.graphicsRoot = importHooks.graphicsRoot;
