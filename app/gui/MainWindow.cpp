@@ -1164,10 +1164,25 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     };
     // The tree's selection; without one, the element at the editor's cursor.
     hooks.selected = [this]() -> std::optional<SelectedElement> {
-        if (m_elementTree)
+        if (m_elementTree) {
             if (const auto selected = m_elementTree->selectedElement())
                 return SelectedElement{selected->kind, selected->id, selected->index};
+            // Several selected: the commands on one element act on none of them (not on the
+            // element at the editor's cursor either).
+            if (m_elementTree->selectedElements().size() > 1)
+                return std::nullopt;
+        }
         return elementAt(m_editor->toPlainText(), m_editor->textCursor().position());
+    };
+    hooks.selectedAll = [this, selected = hooks.selected]() {
+        std::vector<SelectedElement> all;
+        if (m_elementTree)
+            for (const ElementRef &e : m_elementTree->selectedElements())
+                all.push_back({e.kind, e.id, e.index});
+        if (all.empty())
+            if (const auto one = selected())
+                all.push_back(*one);
+        return all;
     };
     hooks.select = [this](const SelectedElement &element) {
         if (!m_elementTree)

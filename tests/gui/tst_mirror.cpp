@@ -1,4 +1,4 @@
-// Model ▸ Mirror Selected Element… and Mirror Every Left Element… (app/gui/construction/Mirror.h),
+// Model ▸ Mirror Selected Elements… and Mirror Every Left Element… (app/gui/construction/Mirror.h),
 // driven as a user drives them: the dialog answered, the question before existing elements are
 // replaced, one undo step, and IOCONTROL's strings written when the model has none.
 #include "GuiTestSupport.h"
@@ -237,7 +237,7 @@ private slots:
         QString question;
         answerMirror({});
         auto asked = answerQuestion(QMessageBox::No, &question);
-        QVERIFY(mirrorThrough(w, "Mirror Selected Element…", false));
+        QVERIFY(mirrorThrough(w, "Mirror Selected Elements…", false));
         QVERIFY(QTest::qWaitFor([&] { return *asked; }, 5000));
         QVERIFY2(question.contains("BODY RightThigh already exists") &&
                      question.contains("Replace them with the mirrors?"),
@@ -248,12 +248,46 @@ private slots:
         QVERIFY(clickInTree(w, "BODY", "LeftThigh"));
         answerMirror({});
         asked = answerQuestion(QMessageBox::Yes);
-        QVERIFY(mirrorThrough(w, "Mirror Selected Element…"));
+        QVERIFY(mirrorThrough(w, "Mirror Selected Elements…"));
         QVERIFY(*asked);
         QCOMPARE(attributeOf(w, "BODY", "RightThigh", "Mass"), QString("6"));
         QVERIFY(findAction(w, "Undo Mirror BODY LeftThigh"));
         QVERIFY(trigger(w, "Undo Mirror BODY LeftThigh"));
         QCOMPARE(w.editor()->toPlainText(), text);
+    }
+
+    // Ctrl + click selects several elements in the tree; they are mirrored together, as one
+    // step, and the commands on one element then act on none of them.
+    void severalSelectedElementsAreMirroredTogether()
+    {
+        MainWindow &w = *m_window;
+        QVERIFY(openOneSided());
+        const QString before = w.editor()->toPlainText();
+        QVERIFY(clickInTree(w, "BODY", "LeftThigh"));
+        QTreeWidget *tree = w.elementTree()->tree();
+        QTreeWidgetItem *geom = nullptr;
+        for (QTreeWidgetItemIterator it(tree); *it; ++it)
+            if ((*it)->childCount() == 0 && (*it)->text(0) == "LeftKnee")
+                geom = *it;
+        QVERIFY(geom);
+        tree->scrollToItem(geom);
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::ControlModifier,
+                          tree->visualItemRect(geom).center());
+        QCOMPARE(int(w.elementTree()->selectedElements().size()), 2);
+        QVERIFY(!w.elementTree()->selectedElement());
+        // Edit Element… with two selected says so and opens nothing.
+        QVERIFY(trigger(w, "Edit Element…"));
+        QCOMPARE(w.editor()->toPlainText(), before);
+
+        QStringList seen;
+        answerMirror({}, &seen);
+        QVERIFY(mirrorThrough(w, "Mirror Selected Elements…"));
+        QCOMPARE(attributeOf(w, "BODY", "RightThigh", "Position"), QString("0 -0.15 0.6"));
+        QCOMPARE(attributeOf(w, "GEOM", "RightKnee", "BodyID"), QString("RightThigh"));
+        QCOMPARE(attributeOf(w, "JOINT", "RightHip", "ID"), QString());
+        QVERIFY(findAction(w, "Undo Mirror 2 Elements"));
+        QVERIFY(trigger(w, "Undo Mirror 2 Elements"));
+        QCOMPARE(w.editor()->toPlainText(), before);
     }
 
     // A model that names its sides: the dialog shows its strings and axis, writes nothing into
@@ -294,7 +328,7 @@ private slots:
         QString told;
         answerMirror({});
         auto asked = answerQuestion(QMessageBox::Ok, &told);
-        QVERIFY(mirrorThrough(w, "Mirror Selected Element…", false));
+        QVERIFY(mirrorThrough(w, "Mirror Selected Elements…", false));
         QVERIFY(QTest::qWaitFor([&] { return *asked; }, 5000));
         QVERIFY2(told.contains("Nothing was mirrored") && told.contains("neither \"Left\" nor "
                                                                         "\"Right\""),

@@ -21,6 +21,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace gaitsym::gui {
 
 namespace {
@@ -163,8 +165,9 @@ MirrorCommand::MirrorCommand(ModelEditing *editing, QPlainTextEdit *editor, QWid
 void MirrorCommand::addActions(QMenu *menu)
 {
     QAction *selected =
-        menu->addAction("&Mirror Selected Element…", this, &MirrorCommand::mirrorSelected);
-    selected->setToolTip("Make or replace the mirrored counterpart of the selected element");
+        menu->addAction("&Mirror Selected Elements…", this, &MirrorCommand::mirrorSelected);
+    selected->setToolTip("Make or replace the mirrored counterparts of the elements selected in "
+                         "the Elements tree (Ctrl + click selects several)");
     QAction *every =
         menu->addAction("Mirror Every &Left Element…", this, &MirrorCommand::mirrorEveryLeft);
     every->setToolTip("Make or replace the mirrored counterparts of every element whose ID "
@@ -190,7 +193,7 @@ bool MirrorCommand::mirrorEveryLeft()
 
 bool MirrorCommand::run(bool everyLeft)
 {
-    const QString title = everyLeft ? "Mirror Every Left Element" : "Mirror Selected Element";
+    const QString title = everyLeft ? "Mirror Every Left Element" : "Mirror Selected Elements";
     const QString text = m_editor->toPlainText();
     if (const QString problem = modelTextProblem(text); !problem.isEmpty()) {
         QMessageBox::warning(m_parent, title, problem);
@@ -211,17 +214,28 @@ bool MirrorCommand::run(bool everyLeft)
     }
     const XmlDocument &doc = model.document;
 
-    std::optional<size_t> chosen;
+    std::vector<size_t> chosen;
     QString what;
     if (!everyLeft) {
-        const auto selected = m_editingHooks.selected ? m_editingHooks.selected() : std::nullopt;
-        chosen = selected ? selectedIndex(doc, *selected) : std::nullopt;
-        if (!chosen) {
+        std::vector<SelectedElement> selected;
+        if (m_editingHooks.selectedAll)
+            selected = m_editingHooks.selectedAll();
+        else if (m_editingHooks.selected)
+            if (const auto one = m_editingHooks.selected())
+                selected.push_back(*one);
+        QStringList names;
+        for (const SelectedElement &e : selected)
+            if (const auto index = selectedIndex(doc, e)) {
+                chosen.push_back(*index);
+                names << q(doc.elements[*index].name + " " + elementIdOf(doc.elements[*index]));
+            }
+        if (chosen.empty()) {
             QMessageBox::information(m_parent, title,
-                                     "Select the element to mirror in the Elements tree first.");
+                                     "Select the elements to mirror in the Elements tree first "
+                                     "(Ctrl + click selects several).");
             return false;
         }
-        what = q(doc.elements[*chosen].name + " " + elementIdOf(doc.elements[*chosen]));
+        what = listed(names);
     }
     MirrorOptions defaults;
     defaults.graphicsRoot = parse.graphicsRoot;
@@ -240,11 +254,14 @@ bool MirrorCommand::run(bool everyLeft)
     if (everyLeft) {
         sources = leftElements(doc, options);
     } else {
-        sources = {*chosen};
+        sources = chosen;
         // A muscle's drivers go with it when drivers are asked for.
-        if (options.drivers && doc.elements[*chosen].name == "MUSCLE")
-            for (size_t d : driversOf(doc, elementIdOf(doc.elements[*chosen])))
-                sources.push_back(d);
+        if (options.drivers)
+            for (size_t c : chosen)
+                if (doc.elements[c].name == "MUSCLE")
+                    for (size_t d : driversOf(doc, elementIdOf(doc.elements[c])))
+                        if (std::find(sources.begin(), sources.end(), d) == sources.end())
+                            sources.push_back(d);
     }
     QApplication::setOverrideCursor(Qt::WaitCursor);
     const MirrorPlan plan = planMirror(s(text), model, sources, options);

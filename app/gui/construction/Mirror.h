@@ -1,4 +1,4 @@
-// Mirror: Model ▸ Mirror Selected Element… and Mirror Every Left Element…: the mirrored
+// Mirror: Model ▸ Mirror Selected Elements… and Mirror Every Left Element…: the mirrored
 // counterparts of elements across the model's plane of symmetry (IOCONTROL SanityCheckLeft,
 // SanityCheckRight and SanityCheckAxis, written there when the model has none), made or
 // replaced as one undo step. The mirroring itself is simcore's (config/MirrorElements.h).
@@ -57,7 +57,7 @@ public:
     MirrorCommand(ModelEditing *editing, QPlainTextEdit *editor, QWidget *dialogParent,
                   ModelEditing::Hooks editingHooks, Hooks hooks);
 
-    // Adds "Mirror Selected Element…" and "Mirror Every Left Element…" (enabled while the
+    // Adds "Mirror Selected Elements…" and "Mirror Every Left Element…" (enabled while the
     // model commands are).
     void addActions(QMenu *menu);
 

@@ -77,7 +77,8 @@ ElementTree::ElementTree(QPlainTextEdit *editor, QWidget *parent)
     m_tree->header()->setStretchLastSection(false);
     m_tree->header()->setSectionResizeMode(0, QHeaderView::Stretch);
     m_tree->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-    m_tree->setSelectionMode(QAbstractItemView::SingleSelection);
+    // Several elements (Ctrl or Shift + click) for the commands that take several (Mirror).
+    m_tree->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_tree->setUniformRowHeights(true);
     layout->addWidget(m_tree, 1);
 
@@ -136,7 +137,18 @@ std::optional<ElementRef> ElementTree::refAt(const QTreeWidgetItem *item) const
 std::optional<ElementRef> ElementTree::selectedElement() const
 {
     const QList<QTreeWidgetItem *> items = m_tree->selectedItems();
-    return items.isEmpty() ? std::nullopt : refAt(items.first());
+    return items.size() == 1 ? refAt(items.first()) : std::nullopt;
+}
+
+std::vector<ElementRef> ElementTree::selectedElements() const
+{
+    std::vector<ElementRef> refs;
+    for (const QTreeWidgetItem *item : m_tree->selectedItems())
+        if (const auto ref = refAt(item))
+            refs.push_back(*ref);
+    std::sort(refs.begin(), refs.end(),
+              [](const ElementRef &a, const ElementRef &b) { return a.index < b.index; });
+    return refs;
 }
 
 int ElementTree::count(const QString &kind) const
@@ -210,10 +222,12 @@ void ElementTree::refresh()
 
 void ElementTree::rebuild()
 {
-    // What is selected, by key, and where the view was scrolled.
-    QString selectedKey;
-    if (const QList<QTreeWidgetItem *> items = m_tree->selectedItems(); !items.isEmpty())
-        selectedKey = items.first()->data(0, kKeyRole).toString();
+    // What is selected, by key, which of it is current, and where the view was scrolled.
+    QSet<QString> selectedKeys;
+    for (const QTreeWidgetItem *item : m_tree->selectedItems())
+        selectedKeys.insert(item->data(0, kKeyRole).toString());
+    const QString currentKey =
+        m_tree->currentItem() ? m_tree->currentItem()->data(0, kKeyRole).toString() : QString();
     const int scroll = m_tree->verticalScrollBar()->value();
 
     // Kinds in the reference manual's order, then any others as they come in the text.
@@ -226,7 +240,8 @@ void ElementTree::rebuild()
 
     m_rebuilding = true;
     m_tree->clear();
-    QTreeWidgetItem *selected = nullptr;
+    QList<QTreeWidgetItem *> selected;
+    QTreeWidgetItem *current = nullptr;
     std::map<std::pair<QString, QString>, int> occurrences; // (kind, ID) seen so far
     for (const QString &kind : kinds) {
         std::vector<size_t> members;
@@ -273,8 +288,11 @@ void ElementTree::rebuild()
                 parent, {id.isEmpty() ? kind : id, QString::number(e.location.line)});
             item->setData(0, kKeyRole, keyText({kind, {}, id, occurrence}, true));
             item->setData(0, kIndexRole, int(i));
-            if (item->data(0, kKeyRole).toString() == selectedKey)
-                selected = item;
+            const QString key = item->data(0, kKeyRole).toString();
+            if (selectedKeys.contains(key))
+                selected.append(item);
+            if (key == currentKey)
+                current = item;
         }
         for (const auto &[type, item] : typeItems)
             item->setText(0, QString("%1 (%2)").arg(type).arg(item->childCount()));
@@ -283,8 +301,14 @@ void ElementTree::rebuild()
     for (QTreeWidgetItemIterator it(m_tree); *it; ++it)
         if ((*it)->childCount() > 0)
             (*it)->setExpanded(!m_collapsed.contains((*it)->data(0, kKeyRole).toString()));
-    if (selected)
-        m_tree->setCurrentItem(selected);
+    if (selected.size() == 1) {
+        m_tree->setCurrentItem(selected.front());
+    } else if (!selected.isEmpty()) {
+        if (current && selected.contains(current))
+            m_tree->setCurrentItem(current, 0, QItemSelectionModel::NoUpdate);
+        for (QTreeWidgetItem *item : selected)
+            item->setSelected(true);
+    }
     m_tree->verticalScrollBar()->setValue(scroll);
     m_rebuilding = false;
     // The element may be gone, or be another element now (its index moved).

@@ -12,6 +12,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 class QLabel;
 class QPlainTextEdit;
@@ -42,10 +43,12 @@ public:
 
     explicit ElementTree(QPlainTextEdit *editor, QWidget *parent = nullptr);
 
-    // The selected element; none when a group is selected, nothing is, or the text is not
+    // The selected element; none when several are selected, nothing is, or the text is not
     // well-formed XML (the tree is disabled then). Its index is into document(): an edit of the
     // text that comes from code should call refresh() first, the pause may not be over.
     std::optional<ElementRef> selectedElement() const;
+    // Every selected element (Ctrl or Shift + click select several), in the text's order.
+    std::vector<ElementRef> selectedElements() const;
     // Selects the first element of this kind and ID (opening its groups); false when the text
     // has none. Emits selectionChanged, not elementSelected.
     bool selectElement(const QString &kind, const QString &id);

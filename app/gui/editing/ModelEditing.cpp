@@ -185,7 +185,7 @@ void ModelEditing::addActions(QMenu *menu)
         return [this, command] {
             const auto element = m_hooks.selected ? m_hooks.selected() : std::nullopt;
             if (!element) {
-                emit message("Select an element in the Elements tree first");
+                emit message("Select one element in the Elements tree first");
                 return;
             }
             (this->*command)(*element);

@@ -56,6 +56,9 @@ public:
         std::function<ElementDialogSetup()> dialogSetup;
         // The element the commands act on (the tree's selection).
         std::function<std::optional<SelectedElement>()> selected;
+        // Every selected element, for the commands that take several (the tree's selection, or
+        // the one selected()).
+        std::function<std::vector<SelectedElement>()> selectedAll;
         // After an edit made or renamed an element: select it.
         std::function<void(const SelectedElement &)> select;
     };
