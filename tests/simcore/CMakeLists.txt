@@ -21,6 +21,7 @@ add_executable(tst_simcore
     tst_expression.cpp
     tst_genometemplate.cpp
     tst_genomefile.cpp
+    tst_batchresults.cpp
 )
 set_target_properties(tst_simcore PROPERTIES AUTOMOC ON)
 target_include_directories(tst_simcore PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
