@@ -832,7 +832,8 @@ std::vector<TextReplacement> ioControlEdits(const Input &in)
             continue;
         std::vector<TextReplacement> edits;
         std::string added;
-        for (const auto &[name, v] : wanted) {
+        for (const auto &pair : wanted) {
+            const std::string &name = pair.first, &v = pair.second;
             auto a = std::find_if(e.attributes.begin(), e.attributes.end(),
                                   [&](const XmlAttribute &x) { return iequals(x.name, name); });
             if (a != e.attributes.end())
