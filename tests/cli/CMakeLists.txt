@@ -22,7 +22,8 @@ target_compile_definitions(tst_cli PRIVATE
     GAITSYM_HOPPER_SCORE="${GAITSYM_HOPPER_SCORE}"
     GAITSYM_WALKER_SCORE="${GAITSYM_WALKER_SCORE}"
     GAITSYM_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples/walker"
-    GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}")
+    GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"
+    GAITSYM_SANITIZED=$<BOOL:${GAITSYM_SANITIZE}>)
 add_dependencies(tst_cli gaitsym)
 add_test(NAME cli COMMAND tst_cli)
 set_tests_properties(cli PROPERTIES LABELS "cli")

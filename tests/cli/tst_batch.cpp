@@ -14,6 +14,7 @@
 
 #include <csignal>
 #include <cstdio>
+#include <vector>
 
 using namespace clitest;
 
@@ -172,13 +173,18 @@ private slots:
             QVERIFY2(r.exitCode == 0, qPrintable(r.err));
             runs[name] = readResults(dir.filePath(name + ".tsv"));
         };
+        // The sanitizer build looks for memory errors, not for differences: it runs the
+        // engines once each (1 and 2 workers, 2 ranks); the normal build runs every count.
+        const bool sanitized = GAITSYM_SANITIZED;
         batch("jobs1", {"--jobs", "1"});
         batch("jobs2", {"--jobs", "2"});
-        batch("jobs4", {"--jobs", "4"});
-        batch("jobs2-again", {"--jobs", "2"});
+        if (!sanitized) {
+            batch("jobs4", {"--jobs", "4"});
+            batch("jobs2-again", {"--jobs", "2"});
+        }
         QVERIFY2(!mpirun().isEmpty(), "mpirun is not installed (tools/install-deps.sh installs "
                                       "openmpi-bin)");
-        for (int ranks : {1, 2, 3}) {
+        for (int ranks : sanitized ? std::vector<int>{2} : std::vector<int>{1, 2, 3}) {
             const QString name = QString("ranks%1").arg(ranks);
             const Run r = runMpi(ranks,
                                  {"batch", "-c", "t.xml", "--population", "p.tsv", "--out",
@@ -203,7 +209,8 @@ private slots:
             const QByteArray genes = line.trimmed();
             if (genes.isEmpty() || genes.startsWith('#'))
                 continue;
-            ++row;
+            if (++row > (sanitized ? 2 : 6))
+                break;
             QList<double> values;
             for (const QByteArray &g : genes.simplified().replace(',', ' ').split(' '))
                 values.append(g.toDouble());
