@@ -59,10 +59,13 @@ add_library(simcore STATIC
     io/DumpFile.cpp
     io/OutputPaths.cpp
     io/RuntimeModule.cpp
+    io/ModelStateAttributes.cpp
     io/ModelStateWriter.cpp
+    io/StartPose.cpp
     mesh/MassProperties.cpp
     mesh/TriangleMesh.cpp
     scene/SceneBuilder.cpp
+    sim/Posing.cpp
     sim/Simulation.cpp
 )
 target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 // ModelStateWriter: writes the running model's current state as a model file that loads again
 // (behaviour notes 4.3): the original elements in document order with poses, velocities, joint
 // references and attachment offsets replaced. Written to a temporary file and renamed.
+#include "ModelStateAttributes.h"
 #include "config/StringGrammar.h"
 #include "model/joints/AMotorJoint.h"
 #include "model/joints/BallJoint.h"
@@ -164,15 +165,9 @@ bool Simulation::writeModelState(const std::string &path, ModelStateForm form, b
             setAttribute(attributes, "Corrections", m_description.corrections.text());
         } else if (e.name == "BODY") {
             if (const Body *b = findBody(id)) {
-                const Eigen::Matrix3d &I = b->description().inertia;
-                setAttribute(attributes, "Mass", num(b->mass()));
-                setAttribute(attributes, "MOI",
-                             num(I(0, 0)) + " " + num(I(1, 1)) + " " + num(I(2, 2)) + " " +
-                                 num(I(0, 1)) + " " + num(I(0, 2)) + " " + num(I(1, 2)));
-                setAttribute(attributes, "Density", "-1");
-                // Mass properties computed from a mesh: the mesh offset that goes with them.
-                if (b->description().density > 0)
-                    setAttribute(attributes, "Offset", vec(b->description().offset));
+                // Explicit mass properties (and, when they came from a mesh, its offset).
+                for (const auto &[name, value] : explicitMassAttributes(b->description(), num))
+                    setAttribute(attributes, name, value);
                 const Eigen::Vector3d p = b->position(), v = b->linearVelocity(),
                                       w = b->angularVelocity();
                 const Eigen::Quaterniond q = b->orientation().normalized();
@@ -223,8 +218,8 @@ bool Simulation::writeModelState(const std::string &path, ModelStateForm form, b
                                      vec(qp.conjugate() * (w - parent->angularVelocity())));
                 } else {
                     const Eigen::Vector3d pw = mungeTurn * (p - mungeOffset);
-                    setAttribute(attributes, "Position", "World " + vec(pw));
-                    setAttribute(attributes, "Quaternion", "World " + quat(mungeTurn * q));
+                    setAttribute(attributes, "Position", worldPositionText(pw, num));
+                    setAttribute(attributes, "Quaternion", worldQuaternionText(mungeTurn * q, num));
                     setAttribute(attributes, "LinearVelocity", vec(mungeTurn * v));
                     setAttribute(attributes, "AngularVelocity", vec(mungeTurn * w));
                 }

@@ -13,6 +13,7 @@ add_executable(tst_simcore
     tst_massproperties.cpp
     tst_sanity.cpp
     tst_mirror.cpp
+    tst_posing.cpp
     tst_limits.cpp
     tst_outputpaths.cpp
     tst_plausibility.cpp
