@@ -2,6 +2,7 @@
 add_library(gaitsym_gui_lib STATIC
     construction/MeshImport.cpp
     construction/Mirror.cpp
+    construction/Posing.cpp
     EditorPanel.cpp
     editing/ElementDialog.cpp
     editing/ElementTree.cpp

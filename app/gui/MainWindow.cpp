@@ -3,6 +3,7 @@
 
 #include "construction/MeshImport.h"
 #include "construction/Mirror.h"
+#include "construction/Posing.h"
 #include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
 #include "editing/ModelTextEdits.h"
@@ -249,6 +250,18 @@ void MainWindow::buildModelMenu()
     m_modelMenu->addSeparator();
     m_meshImport->addAction(m_modelMenu);
     m_mirror->addActions(m_modelMenu);
+    // The Pose panel: its bodies drawn by the simulation thread, reread after each load.
+    m_pose = new PosePanel(
+        m_modelEditing, m_editor,
+        {[this] { return m_document->path(); }, [this] { return m_preferences.graphicsPath; },
+         [this](const std::map<std::string, BodyPose> &poses) {
+             QMetaObject::invokeMethod(m_worker, [w = m_worker, poses] { w->showPose(poses); });
+         }},
+        this);
+    m_pose->addAction(m_modelMenu);
+    connect(this, &MainWindow::modelLoaded, m_pose, &PosePanel::modelLoaded);
+    connect(m_pose, &PosePanel::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
     m_modelMenu->addSeparator();
     // Show or hide the selected element in the viewport: a view setting, not an edit.
     m_visibleAction = m_modelMenu->addAction("&Visible");

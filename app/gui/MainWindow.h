@@ -31,6 +31,7 @@ class EditorPanel;
 class ElementTree;
 class MeshImport;
 class MirrorCommand;
+class PosePanel;
 class ModelEditing;
 class PlotDock;
 class ViewControl;
@@ -223,6 +224,7 @@ private:
     ModelEditing *m_modelEditing = nullptr;
     MeshImport *m_meshImport = nullptr;
     MirrorCommand *m_mirror = nullptr;
+    PosePanel *m_pose = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;
     // ModelEditing's commands, and the Undo and Redo named after their steps.

@@ -224,6 +224,20 @@ void SimulationWorker::restart()
         run();
 }
 
+void SimulationWorker::showPose(const std::map<std::string, BodyPose> &poses)
+{
+    if (!m_sim)
+        return;
+    m_timer->stop();
+    m_stepsToGo = 0;
+    if (m_sim->stepCount() > 0)
+        restart();
+    if (!m_sim)
+        return;
+    setBodyPoses(*m_sim, poses);
+    publish();
+}
+
 void SimulationWorker::setStride(int stride)
 {
     m_stride = std::max(1, stride);

@@ -9,6 +9,7 @@
 #include "OffscreenRenderer.h"
 #include "RenderStyle.h"
 #include "scene/SceneBuilder.h"
+#include "sim/Posing.h"
 #include "sim/Simulation.h"
 
 #include <QElapsedTimer>
@@ -99,6 +100,9 @@ public slots:
     void setPlotInterval(double seconds);
     // Sends the current snapshot again.
     void refresh();
+    // Pauses and shows the model at t = 0 (rebuilt when it has run) with the bodies at these
+    // poses, muscles following, nothing simulated (the Pose panel).
+    void showPose(const std::map<std::string, gaitsym::BodyPose> &poses);
     // Writes the current state as a model file (relative or world form); returns the error,
     // or an empty string.
     QString saveModelState(const QString &path, bool world);

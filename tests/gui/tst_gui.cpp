@@ -832,6 +832,7 @@ int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
 int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 int runConstructionTests(int argc, char **argv); // tst_construction.cpp
 int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
+int runPosingTests(int argc, char **argv); // tst_posing.cpp
 
 int main(int argc, char **argv)
 {
@@ -863,6 +864,8 @@ int main(int argc, char **argv)
         result |= runConstructionTests(argc, argv);
     if (wanted("TestMirror"))
         result |= runMirrorTests(argc, argv);
+    if (wanted("TestPosing"))
+        result |= runPosingTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;
