@@ -4,6 +4,7 @@
 #include "TestModels.h"
 #include "TestRegistry.h"
 
+#include "config/StringGrammar.h"
 #include "io/StartPose.h"
 #include "model/joints/HingeJoint.h"
 #include "model/joints/SliderJoint.h"
@@ -273,7 +274,8 @@ private slots:
         const ModelDescription d = parse(text);
         QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
         const BodyDescription *block = d.findBody("Block");
-        QVERIFY(std::abs(block->mass - 1.0) < 1e-9); // 0.001 m³ of 1000 kg/m³
+        // 0.001 m³ of 1000 kg/m³ (the mesh reader keeps vertices in single precision).
+        QVERIFY2(std::abs(block->mass - 1.0) < 1e-6, QByteArray::number(block->mass, 'g', 17));
         const PoseModel pose(d);
         std::vector<double> values = valuesWith(pose, "Knee", 20 * kDegree);
         values = valuesWith(pose, "Wrist", 0.3);
