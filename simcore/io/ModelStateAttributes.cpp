@@ -7,9 +7,9 @@ NamedValues explicitMassAttributes(const BodyDescription &body, NumberText numbe
 {
     const Eigen::Matrix3d &I = body.inertia;
     NamedValues values = {{"Mass", number(body.mass)},
-                          {"MOI", number(I(0, 0)) + " " + number(I(1, 1)) + " " +
-                                      number(I(2, 2)) + " " + number(I(0, 1)) + " " +
-                                      number(I(0, 2)) + " " + number(I(1, 2))},
+                          {"MOI", number(I(0, 0)) + " " + number(I(1, 1)) + " " + number(I(2, 2)) +
+                                      " " + number(I(0, 1)) + " " + number(I(0, 2)) + " " +
+                                      number(I(1, 2))},
                           {"Density", "-1"}};
     if (body.density > 0)
         values.emplace_back("Offset", number(body.offset.x()) + " " + number(body.offset.y()) +

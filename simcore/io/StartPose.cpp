@@ -196,8 +196,7 @@ private:
             const std::string body1 = world(valueOf(e, "Body1ID"));
             const std::string body2 = world(valueOf(e, "Body2ID"));
             const bool second = iequals(name, "Body2HingeAnchor") ||
-                                iequals(name, "Body2BallAnchor") ||
-                                iequals(name, "Body2HingeAxis");
+                                iequals(name, "Body2BallAnchor") || iequals(name, "Body2HingeAxis");
             owner = second || iequals(name, "UniversalAxis2") ? body2 : body1;
             bare = second ? body2 : (old && type != "AMotor" ? body1 : std::string());
             return;
@@ -213,7 +212,7 @@ private:
         else if (attributeNameMatches("ViaPoint#", name)) {
             const std::string n = name.substr(8);
             owner = world(findAttribute(e, "ViaPointBody" + n) ? valueOf(e, "ViaPointBody" + n)
-                                                                : valueOf(e, name + "BodyID"));
+                                                               : valueOf(e, name + "BodyID"));
         } else
             owner = world(valueOf(e, "CylinderBodyID"));
         bare = old ? owner : std::string();
@@ -266,8 +265,8 @@ private:
             if (!text)
                 return;
             if (!text->empty())
-                edits.set(a.name, (prefixed ? (frame.empty() ? "World" : frame) + " " : "") +
-                                      *text);
+                edits.set(a.name,
+                          (prefixed ? (frame.empty() ? "World" : frame) + " " : "") + *text);
         }
     }
 

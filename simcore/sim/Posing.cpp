@@ -47,7 +47,10 @@ bool holdsBodies(JointType type)
            type == JointType::Universal || type == JointType::Fixed;
 }
 
-std::string worldName(const std::string &id) { return id.empty() ? std::string("World") : id; }
+std::string worldName(const std::string &id)
+{
+    return id.empty() ? std::string("World") : id;
+}
 
 // A rotation about a point: x -> rotation (x - anchor) + anchor.
 Displacement rotationAbout(const Eigen::Quaterniond &rotation, const Eigen::Vector3d &anchor)
@@ -174,8 +177,8 @@ Displacement PoseModel::jointMotion(const Edge &edge, const std::vector<double> 
     const JointDescription &j = m_model.joints[edge.joint];
     auto value = [&](size_t k) {
         const PoseCoordinate &c = m_coordinates[edge.firstCoordinate + k];
-        const double v = k + edge.firstCoordinate < values.size() ? values[edge.firstCoordinate + k]
-                                                                   : c.start;
+        const double v =
+            k + edge.firstCoordinate < values.size() ? values[edge.firstCoordinate + k] : c.start;
         return std::clamp(v, c.lo, c.hi);
     };
     auto unchanged = [&](size_t k) {
@@ -258,8 +261,7 @@ void setBodyPoses(Simulation &simulation, const std::map<std::string, BodyPose> 
             continue;
         const Eigen::Quaterniond q = pose.orientation.normalized();
         const dQuaternion odeQ = {q.w(), q.x(), q.y(), q.z()};
-        dBodySetPosition(body->odeBody(), pose.position.x(), pose.position.y(),
-                         pose.position.z());
+        dBodySetPosition(body->odeBody(), pose.position.x(), pose.position.y(), pose.position.z());
         dBodySetQuaternion(body->odeBody(), odeQ);
     }
     for (const auto &m : simulation.muscles())

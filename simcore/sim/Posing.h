@@ -56,7 +56,7 @@ struct PoseCoordinate {
     JointType type = JointType::Hinge;
     int index = 0;       // which of the joint's coordinates (a ball has 3, a universal 2)
     bool linear = false; // a distance in metres (Slider); otherwise an angle in radians
-    double start = 0;    // its value at the start pose (StartAngleReference, StartDistanceReference)
+    double start = 0; // its value at the start pose (StartAngleReference, StartDistanceReference)
     double lo = 0, hi = 0; // the joint's stops, or ±π for an angle without them (±1 m: a slider)
     std::string label;     // "Knee", "Hip 2 (about 0 0 1)"
 };
@@ -87,7 +87,7 @@ public:
 
 private:
     struct Edge {
-        size_t joint = 0;         // index into model.joints
+        size_t joint = 0;          // index into model.joints
         std::string parent, child; // "" for the world
         bool childIsBody2 = true;
         size_t firstCoordinate = 0, coordinateCount = 0;

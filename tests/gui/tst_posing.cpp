@@ -7,8 +7,8 @@
 #include "config/ModelDescription.h"
 #include "config/ModelReferences.h"
 #include "config/XmlReader.h"
-#include "sim/Simulation.h"
 #include "model/joints/HingeJoint.h"
+#include "sim/Simulation.h"
 
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -142,8 +142,8 @@ private slots:
         // The knee's Body2 turns the other way to the angle: +30° about y, about the anchor.
         const Eigen::Vector3d anchor(0, 0, 0.575);
         const Eigen::Vector3d posed =
-            anchor + Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitY()) *
-                         (shankAtStart - anchor);
+            anchor +
+            Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitY()) * (shankAtStart - anchor);
         QVERIFY(QTest::qWaitFor(
             [&] {
                 auto at = drawnBody(w, "Shank");
@@ -159,8 +159,8 @@ private slots:
         QVERIFY(use);
         const int loads = loadsEnded(w);
         QTest::mouseClick(use, Qt::LeftButton);
-        QVERIFY(QTest::qWaitFor([&] { return loadsEnded(w) > loads && w.loadsPending() == 0; },
-                                30000));
+        QVERIFY(
+            QTest::qWaitFor([&] { return loadsEnded(w) > loads && w.loadsPending() == 0; }, 30000));
         const double angle = attributeOf(w, "JOINT", "Knee", "StartAngleReference").toDouble();
         QVERIFY(std::abs(angle + 30 * M_PI / 180) < 1e-12);
         const QStringList position = attributeOf(w, "BODY", "Shank", "Position").split(' ');
@@ -173,13 +173,13 @@ private slots:
         QCOMPARE(w.modelInfo().bodies.size(), 2);
 
         // The text loads with the knee at −30° at t = 0.
-        const ModelDescription d = parseModelText(w.editor()->toPlainText().toStdString(),
-                                                  "posed.xml", ParseOptions());
+        const ModelDescription d =
+            parseModelText(w.editor()->toPlainText().toStdString(), "posed.xml", ParseOptions());
         QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
         Simulation sim(d, {});
         for (const auto &j : sim.joints())
-            QVERIFY(std::abs(static_cast<const HingeJoint *>(j.get())->angle() +
-                             30 * M_PI / 180) < 1e-9);
+            QVERIFY(std::abs(static_cast<const HingeJoint *>(j.get())->angle() + 30 * M_PI / 180) <
+                    1e-9);
         // The panel now starts from the new start.
         QVERIFY(QTest::qWaitFor(
             [&] {

@@ -161,7 +161,8 @@ private slots:
         // The fixed body and the knee's anchor (in the world, on the fixed thigh) stay as written.
         QCOMPARE(attributeOf(edits.text, "BODY", "Thigh", "Position"), std::string("0 0 0.8"));
         QCOMPARE(attributeOf(edits.text, "JOINT", "Knee", "HingeAnchor"), std::string("0 0 0.575"));
-        QCOMPARE(attributeOf(edits.text, "MUSCLE", "Extensor", "Origin"), std::string("0.05 0 0.7"));
+        QCOMPARE(attributeOf(edits.text, "MUSCLE", "Extensor", "Origin"),
+                 std::string("0.05 0 0.7"));
 
         Simulation sim(written, {});
         QVERIFY(std::abs(hingeAngle(sim, "Knee") - 30 * kDegree) < 1e-9);
@@ -187,8 +188,9 @@ private slots:
         QVERIFY((insertion.local - Eigen::Vector3d(0.05, 0, 0.1)).norm() < 1e-12);
         QVERIFY((insertion.world - shank->pointToWorld(insertion.local)).norm() < 1e-12);
         const Body *foot = sim.findBody("Foot");
-        QVERIFY((written.markers[0].worldPosition -
-                 foot->pointToWorld(Eigen::Vector3d(0.1, 0, -0.05))).norm() < 1e-12);
+        QVERIFY(
+            (written.markers[0].worldPosition - foot->pointToWorld(Eigen::Vector3d(0.1, 0, -0.05)))
+                .norm() < 1e-12);
         // The ankle's anchor moved with the shank, and the joint is whole at the start.
         for (const auto &j : sim.joints()) {
             auto *h = static_cast<const HingeJoint *>(j.get());
@@ -200,8 +202,8 @@ private slots:
 
     void anglesInDegreesStayInDegrees()
     {
-        const std::string text = chain().replace(chain().find("StartAngleReference=\"0\""),
-                                                 23, "StartAngleReference=\"0d\"");
+        const std::string text = chain().replace(chain().find("StartAngleReference=\"0\""), 23,
+                                                 "StartAngleReference=\"0d\"");
         const ModelDescription d = parse(text);
         QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
         const PoseModel pose(d);
@@ -301,9 +303,11 @@ private slots:
     {
         const std::string text =
             "<?xml version=\"1.0\"?>\n<GAITSYMODE>\n" + globalFor("A") +
-            "<BODY ID=\"A\" Mass=\"1\" MOI=\"1 1 1 0 0 0\" Position=\"0 0 1\" Quaternion=\"1 0 0 0\" "
+            "<BODY ID=\"A\" Mass=\"1\" MOI=\"1 1 1 0 0 0\" Position=\"0 0 1\" Quaternion=\"1 0 0 "
+            "0\" "
             "LinearVelocity=\"0 0 0\" AngularVelocity=\"0 0 0\"/>\n"
-            "<BODY ID=\"B\" Mass=\"1\" MOI=\"1 1 1 0 0 0\" Position=\"0 0 0.5\" Quaternion=\"1 0 0 0\" "
+            "<BODY ID=\"B\" Mass=\"1\" MOI=\"1 1 1 0 0 0\" Position=\"0 0 0.5\" Quaternion=\"1 0 0 "
+            "0\" "
             "LinearVelocity=\"0 0 0\" AngularVelocity=\"0 0 0\"/>\n"
             "<JOINT ID=\"J\" Type=\"Hinge\" Body1ID=\"A\" Body2ID=\"B\" HingeAnchor=\"0 0 -0.25\" "
             "HingeAxis=\"0 1 0\"/>\n"

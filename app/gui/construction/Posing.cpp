@@ -33,9 +33,15 @@ const double kDegree = M_PI / 180;
 const double kAngleStep = 0.1 * kDegree;
 const double kDistanceStep = 1e-4;
 
-double stepOf(const PoseCoordinate &c) { return c.linear ? kDistanceStep : kAngleStep; }
+double stepOf(const PoseCoordinate &c)
+{
+    return c.linear ? kDistanceStep : kAngleStep;
+}
 // Shown in degrees or metres.
-double shown(const PoseCoordinate &c, double value) { return c.linear ? value : value / kDegree; }
+double shown(const PoseCoordinate &c, double value)
+{
+    return c.linear ? value : value / kDegree;
+}
 double fromShown(const PoseCoordinate &c, double value)
 {
     return c.linear ? value : value * kDegree;
@@ -156,8 +162,7 @@ void PosePanel::rebuild()
     }
     m_pose = std::make_unique<PoseModel>(model);
     m_values = m_pose->startValues();
-    QString about = m_pose->root().empty()
-                        ? QString("The model has no bodies to pose.")
+    QString about = m_pose->root().empty() ? QString("The model has no bodies to pose.")
                     : m_pose->root() == "World"
                         ? QString("The world stays fixed; the bodies follow their joints from it.")
                         : QString("%1 stays fixed; the other bodies follow their joints from it.")
@@ -188,13 +193,12 @@ void PosePanel::rebuild()
         spin->setRange(shown(c, c.lo), shown(c, c.hi));
         spin->setValue(shown(c, c.start));
         spin->setKeyboardTracking(false);
-        const QString tip =
-            QString("%1 %2 from %3 to %4 %5; %6 at the start")
-                .arg(q(c.jointID), c.linear ? "slides" : "turns")
-                .arg(shown(c, c.lo))
-                .arg(shown(c, c.hi))
-                .arg(c.linear ? "m" : "°")
-                .arg(shown(c, c.start));
+        const QString tip = QString("%1 %2 from %3 to %4 %5; %6 at the start")
+                                .arg(q(c.jointID), c.linear ? "slides" : "turns")
+                                .arg(shown(c, c.lo))
+                                .arg(shown(c, c.hi))
+                                .arg(c.linear ? "m" : "°")
+                                .arg(shown(c, c.start));
         slider->setToolTip(tip);
         spin->setToolTip(tip);
         m_rows->addWidget(name, int(k), 0);
@@ -202,9 +206,8 @@ void PosePanel::rebuild()
         m_rows->addWidget(spin, int(k), 2);
         m_sliders.push_back(slider);
         m_spins.push_back(spin);
-        connect(slider, &QSlider::valueChanged, this, [this, k](int step) {
-            setValue(k, step * stepOf(m_pose->coordinates()[k]));
-        });
+        connect(slider, &QSlider::valueChanged, this,
+                [this, k](int step) { setValue(k, step * stepOf(m_pose->coordinates()[k])); });
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, k](double value) {
             setValue(k, fromShown(m_pose->coordinates()[k], value));
         });
