@@ -255,6 +255,9 @@ void MainWindow::buildModelMenu()
         m_modelEditing, m_editor,
         {[this] { return m_document->path(); }, [this] { return m_preferences.graphicsPath; },
          [this](const std::map<std::string, BodyPose> &poses) {
+             // A model that has run goes back to t = 0 first (the simulation thread's order).
+             if (m_lastStatus.steps > 0 || m_lastStatus.running)
+                 restartSimulation();
              QMetaObject::invokeMethod(m_worker, [w = m_worker, poses] { w->showPose(poses); });
          }},
         this);

@@ -226,14 +226,11 @@ void SimulationWorker::restart()
 
 void SimulationWorker::showPose(const std::map<std::string, BodyPose> &poses)
 {
-    if (!m_sim)
+    // Only the model at t = 0 is posed: the window restarts one that has run first.
+    if (!m_sim || m_sim->stepCount() > 0)
         return;
     m_timer->stop();
     m_stepsToGo = 0;
-    if (m_sim->stepCount() > 0)
-        restart();
-    if (!m_sim)
-        return;
     setBodyPoses(*m_sim, poses);
     publish();
 }

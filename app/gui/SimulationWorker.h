@@ -100,8 +100,8 @@ public slots:
     void setPlotInterval(double seconds);
     // Sends the current snapshot again.
     void refresh();
-    // Pauses and shows the model at t = 0 (rebuilt when it has run) with the bodies at these
-    // poses, muscles following, nothing simulated (the Pose panel).
+    // Shows the model at t = 0 with the bodies at these poses, muscles following, nothing
+    // simulated (the Pose panel); a model that has taken a step is left as it is.
     void showPose(const std::map<std::string, gaitsym::BodyPose> &poses);
     // Writes the current state as a model file (relative or world form); returns the error,
     // or an empty string.

@@ -428,8 +428,10 @@ private slots:
                     if (b->text() == "&Panels")
                         panels = b->menu();
         QVERIFY(panels);
+        // The Pose dock opens hidden, until Model ▸ Pose… shows it.
+        QVERIFY(trigger(w, "Pose…"));
         const QList<QDockWidget *> docks = w.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 5); // Status, Model file, Elements, Plot, View
+        QCOMPARE(docks.size(), 6); // Status, Model file, Elements, Plot, View, Pose
         QCOMPARE(panels->actions().size(), docks.size());
         for (QDockWidget *dock : docks) {
             QVERIFY(dock->isVisible());

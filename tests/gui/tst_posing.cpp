@@ -194,6 +194,31 @@ private slots:
         QCOMPARE(w.editor()->toPlainText(), before);
     }
 
+    // A model that has run is posed from its start: it goes back to t = 0 first.
+    void aModelThatRanIsPosedAtTimeZero()
+    {
+        MainWindow &w = *m_window;
+        discardUnsaved(w);
+        QVERIFY(openAndWait(w, m_model));
+        QVERIFY(trigger(w, "Step"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().steps == 1; }, 10000));
+        QVERIFY(trigger(w, "Pose…"));
+        auto *box = poseDock()->findChild<QDoubleSpinBox *>("PoseValue:Knee");
+        QVERIFY(box);
+        typeInto(box, "-20");
+        const Eigen::Vector3d anchor(0, 0, 0.575);
+        const Eigen::Vector3d posed =
+            anchor + Eigen::AngleAxisd(20 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+                         (Eigen::Vector3d(0, 0, 0.35) - anchor);
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                auto at = drawnBody(w, "Shank");
+                return w.lastStatus().steps == 0 && at && (*at - posed).norm() < 1e-9;
+            },
+            10000));
+        QCOMPARE(box->value(), -20.0);
+    }
+
     // With changes that are not applied, the command says so and changes nothing.
     void unappliedTextIsRefused()
     {
