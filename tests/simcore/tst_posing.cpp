@@ -10,6 +10,7 @@
 #include "model/joints/SliderJoint.h"
 #include "sim/Posing.h"
 
+#include <QFile>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -376,6 +377,50 @@ private slots:
                     1e-12);
         }
         QVERIFY((written.joints[1].anchor - world("Arm", local("Arm", elbow))).norm() < 1e-12);
+    }
+
+    // The shared chimpanzee (12 hinges, 102 muscles with relative attachments): every joint
+    // turned halfway to a stop and written as the start loads with those angles and the bodies
+    // and muscle attachments where the pose put them.
+    void chimpanzeePosedLoadsAsPosed()
+    {
+        const QString path = GAITSYM_SHARED_DIR "/models/chimpanzee/model.xml";
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly))
+            QSKIP("the shared chimpanzee model is not available");
+        const std::string text = file.readAll().toStdString();
+        const ModelDescription d = parseModelText(text, path.toStdString(), {});
+        QVERIFY2(!d.diagnostics.hasErrors(), d.diagnostics.formatAll().c_str());
+        const PoseModel pose(d);
+        QCOMPARE(pose.coordinates().size(), size_t(12));
+        QVERIFY(pose.unreachable().empty());
+        std::vector<double> values;
+        for (const auto &c : pose.coordinates())
+            values.push_back(c.start +
+                             0.5 * ((c.hi - c.start > c.start - c.lo ? c.hi : c.lo) - c.start));
+        const StartPoseEdits edits = startPoseEdits(text, pose, values);
+        QVERIFY2(edits.problem.empty(), edits.problem.c_str());
+        const ModelDescription written = parseModelText(edits.text, path.toStdString(), {});
+        QVERIFY2(!written.diagnostics.hasErrors(), written.diagnostics.formatAll().c_str());
+        const auto posed = pose.poses(values);
+        for (const auto &b : written.bodies) {
+            QVERIFY2((b.position - posed.at(b.id).position).norm() < 1e-9, b.id.c_str());
+            QVERIFY2(b.orientation.angularDistance(posed.at(b.id).orientation) < 1e-9,
+                     b.id.c_str());
+        }
+        // Each attachment is where its body, posed, carries it from the start.
+        const auto motion = pose.displacements(values);
+        for (size_t m = 0; m < d.muscles.size(); ++m) {
+            const auto &before = d.muscles[m].strap.insertion;
+            const auto &after = written.muscles[m].strap.insertion;
+            const Eigen::Vector3d expected =
+                before.bodyID.empty() ? before.world : motion.at(before.bodyID).point(before.world);
+            QVERIFY2((after.world - expected).norm() < 1e-9, d.muscles[m].id.c_str());
+        }
+        Simulation sim(written, {});
+        for (size_t k = 0; k < values.size(); ++k)
+            QVERIFY2(std::abs(hingeAngle(sim, pose.coordinates()[k].jointID) - values[k]) < 1e-9,
+                     pose.coordinates()[k].jointID.c_str());
     }
 };
 
