@@ -828,13 +828,13 @@ private slots:
     }
 };
 
-int runWindowTests(int argc, char **argv);        // tst_window.cpp
-int runEditingTests(int argc, char **argv);       // tst_editing.cpp
+int runWindowTests(int argc, char **argv);  // tst_window.cpp
+int runEditingTests(int argc, char **argv); // tst_editing.cpp
 int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
-int runElementTreeTests(int argc, char **argv);   // tst_elementtree.cpp
-int runConstructionTests(int argc, char **argv);  // tst_construction.cpp
-int runMirrorTests(int argc, char **argv);        // tst_mirror.cpp
-int runPosingTests(int argc, char **argv);        // tst_posing.cpp
+int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
+int runConstructionTests(int argc, char **argv); // tst_construction.cpp
+int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
+int runPosingTests(int argc, char **argv); // tst_posing.cpp
 
 int main(int argc, char **argv)
 {
