@@ -1,6 +1,7 @@
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 
+#include "construction/Markers.h"
 #include "construction/MeshImport.h"
 #include "construction/Mirror.h"
 #include "construction/Posing.h"
@@ -265,6 +266,9 @@ void MainWindow::buildModelMenu()
     connect(this, &MainWindow::modelLoaded, m_pose, &PosePanel::modelLoaded);
     connect(m_pose, &PosePanel::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    m_modelMenu->addSeparator();
+    // New Marker at Cursor, Move Marker to Cursor, and marker files.
+    m_markers->addActions(m_modelMenu);
     m_modelMenu->addSeparator();
     // Show or hide the selected element in the viewport: a view setting, not an edit.
     m_visibleAction = m_modelMenu->addAction("&Visible");
@@ -1176,10 +1180,25 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     };
     // The tree's selection; without one, the element at the editor's cursor.
     hooks.selected = [this]() -> std::optional<SelectedElement> {
-        if (m_elementTree)
+        if (m_elementTree) {
             if (const auto selected = m_elementTree->selectedElement())
                 return SelectedElement{selected->kind, selected->id, selected->index};
+            // Several selected: the commands on one element act on none of them (not on the
+            // element at the editor's cursor either).
+            if (m_elementTree->selectedElements().size() > 1)
+                return std::nullopt;
+        }
         return elementAt(m_editor->toPlainText(), m_editor->textCursor().position());
+    };
+    hooks.selectedAll = [this, selected = hooks.selected]() {
+        std::vector<SelectedElement> all;
+        if (m_elementTree)
+            for (const ElementRef &e : m_elementTree->selectedElements())
+                all.push_back({e.kind, e.id, e.index});
+        if (all.empty())
+            if (const auto one = selected())
+                all.push_back(*one);
+        return all;
     };
     hooks.select = [this](const SelectedElement &element) {
         if (!m_elementTree)
@@ -1200,6 +1219,15 @@ void MainWindow::buildElementCommands(QAction *undo, QAction *redo)
     m_mirror = new MirrorCommand(m_modelEditing, m_editor, this, hooks,
                                  {importHooks.modelFile, importHooks.graphicsRoot});
     connect(m_mirror, &MirrorCommand::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
+    Markers::Hooks markerHooks;
+    markerHooks.modelFile = importHooks.modelFile;
+    markerHooks.graphicsRoot = importHooks.graphicsRoot;
+    markerHooks.cursor = hooks.dialogSetup;
+    markerHooks.selected = hooks.selected;
+    markerHooks.select = hooks.select;
+    m_markers = new Markers(m_modelEditing, m_editor, this, markerHooks);
+    connect(m_markers, &Markers::message, this,
             [this](const QString &text) { statusBar()->showMessage(text, 5000); });
 }
 

@@ -29,6 +29,7 @@ namespace gaitsym::gui {
 
 class EditorPanel;
 class ElementTree;
+class Markers;
 class MeshImport;
 class MirrorCommand;
 class PosePanel;
@@ -77,6 +78,7 @@ public:
     void newModel();
     ModelEditing *modelEditing() const { return m_modelEditing; }
     MeshImport *meshImport() const { return m_meshImport; }
+    Markers *markers() const { return m_markers; }
     // Writes the model state; returns the error, or an empty string.
     QString saveModelState(const QString &path, bool world);
     // The viewport's picture as PNG (temporary file, then renamed).
@@ -224,6 +226,7 @@ private:
     ModelEditing *m_modelEditing = nullptr;
     MeshImport *m_meshImport = nullptr;
     MirrorCommand *m_mirror = nullptr;
+    Markers *m_markers = nullptr;
     PosePanel *m_pose = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;

@@ -834,6 +834,7 @@ int runModelBuildingTests(int argc, char **argv); // tst_modelbuilding.cpp
 int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 int runConstructionTests(int argc, char **argv); // tst_construction.cpp
 int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
+int runMarkerTests(int argc, char **argv);       // tst_markers.cpp
 int runPosingTests(int argc, char **argv); // tst_posing.cpp
 
 int main(int argc, char **argv)
@@ -866,6 +867,8 @@ int main(int argc, char **argv)
         result |= runConstructionTests(argc, argv);
     if (wanted("TestMirror"))
         result |= runMirrorTests(argc, argv);
+    if (wanted("TestMarkers"))
+        result |= runMarkerTests(argc, argv);
     if (wanted("TestPosing"))
         result |= runPosingTests(argc, argv);
     if (wanted("TestWindow"))
