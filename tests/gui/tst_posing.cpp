@@ -228,7 +228,16 @@ private slots:
         QVERIFY(trigger(w, "Pose…"));
         QDockWidget *dock = poseDock();
         auto *box = dock->findChild<QDoubleSpinBox *>("PoseValue:Knee");
-        QVERIFY(box);
+        auto *slider = dock->findChild<QSlider *>("PoseSlider:Knee");
+        QVERIFY(box && slider);
+        // The same model opened again keeps the pose the last test left: Reset puts it back.
+        QTest::mouseClick(buttonNamed(dock, "Reset"), Qt::LeftButton);
+        QCOMPARE(slider->value(), 0);
+        // The slider by its keys: Page Down is a degree (ten steps of a tenth).
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_PageDown);
+        QCOMPARE(slider->value(), -10);
+        QVERIFY(std::abs(box->value() + 1) < 1e-9);
         typeInto(box, "-10");
         w.editor()->appendPlainText("<!-- typed -->");
         const QString typed = w.editor()->toPlainText();
@@ -238,6 +247,7 @@ private slots:
         // Reset puts the knee back.
         QTest::mouseClick(buttonNamed(dock, "Reset"), Qt::LeftButton);
         QCOMPARE(box->value(), 0.0);
+        QCOMPARE(slider->value(), 0);
     }
 };
 

@@ -186,6 +186,8 @@ void PosePanel::rebuild()
         slider->setObjectName("PoseSlider:" + label);
         slider->setRange(int(std::lround(c.lo / stepOf(c))), int(std::lround(c.hi / stepOf(c))));
         slider->setValue(int(std::lround(c.start / stepOf(c))));
+        slider->setSingleStep(1); // arrow keys: a tenth of a degree, or of a millimetre
+        slider->setPageStep(10);  // Page Up and Down: a degree, or a millimetre
         auto *spin = new QDoubleSpinBox(m_rowsWidget);
         spin->setObjectName("PoseValue:" + label);
         spin->setDecimals(c.linear ? 4 : 3);
