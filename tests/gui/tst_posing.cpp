@@ -108,7 +108,9 @@ private slots:
 
     void cleanupTestCase()
     {
-        discardUnsaved(*m_window);
+        // Destroyed, the window asks nothing: a question's answer set up here would be left
+        // waiting for the next test class's first message box.
+        m_window->editor()->document()->setModified(false);
         m_window.reset();
     }
 
