@@ -3,6 +3,7 @@ add_library(gaitsym_gui_lib STATIC
     construction/Markers.cpp
     construction/MeshImport.cpp
     construction/Mirror.cpp
+    construction/Posing.cpp
     EditorPanel.cpp
     editing/ElementDialog.cpp
     editing/ElementTree.cpp

@@ -4,6 +4,7 @@
 #include "construction/Markers.h"
 #include "construction/MeshImport.h"
 #include "construction/Mirror.h"
+#include "construction/Posing.h"
 #include "editing/ElementTree.h"
 #include "editing/ModelEditing.h"
 #include "editing/ModelTextEdits.h"
@@ -250,6 +251,21 @@ void MainWindow::buildModelMenu()
     m_modelMenu->addSeparator();
     m_meshImport->addAction(m_modelMenu);
     m_mirror->addActions(m_modelMenu);
+    // The Pose panel: its bodies drawn by the simulation thread, reread after each load.
+    m_pose = new PosePanel(
+        m_modelEditing, m_editor,
+        {[this] { return m_document->path(); }, [this] { return m_preferences.graphicsPath; },
+         [this](const std::map<std::string, BodyPose> &poses) {
+             // A model that has run goes back to t = 0 first (the simulation thread's order).
+             if (m_lastStatus.steps > 0 || m_lastStatus.running)
+                 restartSimulation();
+             QMetaObject::invokeMethod(m_worker, [w = m_worker, poses] { w->showPose(poses); });
+         }},
+        this);
+    m_pose->addAction(m_modelMenu);
+    connect(this, &MainWindow::modelLoaded, m_pose, &PosePanel::modelLoaded);
+    connect(m_pose, &PosePanel::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 5000); });
     m_modelMenu->addSeparator();
     // New Marker at Cursor, Move Marker to Cursor, and marker files.
     m_markers->addActions(m_modelMenu);

@@ -32,6 +32,7 @@ class ElementTree;
 class Markers;
 class MeshImport;
 class MirrorCommand;
+class PosePanel;
 class ModelEditing;
 class PlotDock;
 class ViewControl;
@@ -226,6 +227,7 @@ private:
     MeshImport *m_meshImport = nullptr;
     MirrorCommand *m_mirror = nullptr;
     Markers *m_markers = nullptr;
+    PosePanel *m_pose = nullptr;
     // File ▸ New dropped the simulation's model; the next successful load ends that.
     bool m_modelUnloaded = false;
     // ModelEditing's commands, and the Undo and Redo named after their steps.

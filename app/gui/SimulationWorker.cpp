@@ -224,6 +224,17 @@ void SimulationWorker::restart()
         run();
 }
 
+void SimulationWorker::showPose(const std::map<std::string, BodyPose> &poses)
+{
+    // Only the model at t = 0 is posed: the window restarts one that has run first.
+    if (!m_sim || m_sim->stepCount() > 0)
+        return;
+    m_timer->stop();
+    m_stepsToGo = 0;
+    setBodyPoses(*m_sim, poses);
+    publish();
+}
+
 void SimulationWorker::setStride(int stride)
 {
     m_stride = std::max(1, stride);

@@ -428,8 +428,10 @@ private slots:
                     if (b->text() == "&Panels")
                         panels = b->menu();
         QVERIFY(panels);
+        // The Pose dock opens hidden, until Model ▸ Pose… shows it.
+        QVERIFY(trigger(w, "Pose…"));
         const QList<QDockWidget *> docks = w.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 5); // Status, Model file, Elements, Plot, View
+        QCOMPARE(docks.size(), 6); // Status, Model file, Elements, Plot, View, Pose
         QCOMPARE(panels->actions().size(), docks.size());
         for (QDockWidget *dock : docks) {
             QVERIFY(dock->isVisible());
@@ -833,6 +835,7 @@ int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 int runConstructionTests(int argc, char **argv); // tst_construction.cpp
 int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
 int runMarkerTests(int argc, char **argv);       // tst_markers.cpp
+int runPosingTests(int argc, char **argv); // tst_posing.cpp
 
 int main(int argc, char **argv)
 {
@@ -866,6 +869,8 @@ int main(int argc, char **argv)
         result |= runMirrorTests(argc, argv);
     if (wanted("TestMarkers"))
         result |= runMarkerTests(argc, argv);
+    if (wanted("TestPosing"))
+        result |= runPosingTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;
