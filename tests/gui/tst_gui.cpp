@@ -833,6 +833,7 @@ int runElementTreeTests(int argc, char **argv); // tst_elementtree.cpp
 int runConstructionTests(int argc, char **argv); // tst_construction.cpp
 int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
 int runMarkerTests(int argc, char **argv);       // tst_markers.cpp
+int runWorkedExampleTests(int argc, char **argv); // tst_workedexample.cpp
 
 int main(int argc, char **argv)
 {
@@ -866,6 +867,8 @@ int main(int argc, char **argv)
         result |= runMirrorTests(argc, argv);
     if (wanted("TestMarkers"))
         result |= runMarkerTests(argc, argv);
+    if (wanted("TestWorkedExample"))
+        result |= runWorkedExampleTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;
