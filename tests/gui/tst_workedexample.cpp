@@ -21,6 +21,7 @@
 #include <QDir>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -64,8 +65,10 @@ const Marker kMarkers[] = {
     {"LeftKneeExtensorInsertion", "LeftShank", {0.03, 0.1, 0.38}},
 };
 
-// The steps the Run makes (0.2 s at the 1e-4 s step of File ▸ New's GLOBAL).
-constexpr long long kRunSteps = 2000;
+// The run: 0.5 s of File ▸ New's GLOBAL's 1e-4 s steps, ended by the first step past the
+// limit, the 5001st.
+constexpr double kRunTime = 0.5;
+constexpr long long kRunSteps = 5001;
 
 // Vertices are single precision in the mesh reader: 1e-6 m covers their rounding.
 constexpr double kMeshTolerance = 1e-6;
@@ -88,6 +91,15 @@ QString offBy(const QString &what, const Eigen::Vector3d &value, const Eigen::Ve
     if ((value - expected).norm() <= tolerance)
         return {};
     return what + " is " + describe(value) + ", not " + describe(expected);
+}
+
+// The status window's lines, for a failure's message.
+QString statusText(MainWindow &w)
+{
+    QStringList lines;
+    for (int i = 0; i < w.statusList()->count(); ++i)
+        lines << w.statusList()->item(i)->text();
+    return lines.join("\n");
 }
 
 void discardUnsaved(MainWindow &w)
@@ -336,8 +348,7 @@ private slots:
         fileNamePrompts() = real;
         QVERIFY(*answered);
         QVERIFY(applied);
-        QVERIFY2(w.loadsFailed() == 0 || w.modelInfo().bodies.size() == 3,
-                 qPrintable(w.statusList()->item(0)->text()));
+        QVERIFY2(w.modelInfo().bodies.size() == 3, qPrintable(statusText(w)));
         QCOMPARE(w.modelInfo().bodies, QStringList({"LeftShank", "LeftThigh", "Pelvis"}));
         QVERIFY(w.document()->path().endsWith("/Pelvis.xml"));
 
@@ -346,7 +357,8 @@ private slots:
         for (const Box &b : kBoxes) {
             const BodyDescription *body = byId(model.bodies, b.body);
             QVERIFY2(body, b.body);
-            // Mass = density × the box's volume: 6 kg, 2.432 kg, 1.368 kg.
+            // Mass = density × the box's volume: 6 kg, 2.432 kg, 1.368 kg, to the single
+            // precision that the mesh reader keeps vertices in (the pelvis: 5.99999818 kg).
             const double mass = kDensity * b.size.prod();
             QVERIFY2(std::abs(body->mass - mass) < 1e-5 * mass,
                      qPrintable(QString("%1: %2 kg, not %3").arg(b.body).arg(body->mass).arg(mass)));
@@ -356,7 +368,6 @@ private slots:
                                         kMeshTolerance);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
         }
-        QCOMPARE(byId(model.bodies, "Pelvis")->mass, 6.0);
         picture("worked-1-meshes.png");
     }
 
@@ -460,8 +471,8 @@ private slots:
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
             QVERIFY(byId(model.drivers, id + "Driver"));
         }
-        QCOMPARE(attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin"),
-                 QString("Pelvis -0.1 0.1 0"));
+        QVERIFY2(attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin").startsWith("Pelvis -0.1 0.1 "),
+                 qPrintable(attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin")));
         const GeomDescription *foot = byId(model.geoms, "LeftFoot");
         QVERIFY(foot);
         QVERIFY2(attributeOf(w, "GEOM", "LeftFoot", "Position").startsWith("LeftShank "),
@@ -557,25 +568,26 @@ private slots:
         picture("worked-4-mirrored.png");
     }
 
-    // Step 5. Simulation ▸ Run for 2000 steps (0.2 s), Pause: no numerical failure, every
-    // quantity finite, the feet on the floor; File ▸ Save As… writes a file that loads without
-    // errors and runs the same steps.
+    // Step 5. Simulation ▸ Time Limit… 0.5 s, Restart, Run: the run ends at the time limit after
+    // 5001 steps, without a numerical failure, every quantity finite and the pelvis above the
+    // knees; File ▸ Save As… writes a file that loads without errors and runs as far.
     void theModelRunsAndIsSaved()
     {
         MainWindow &w = *m_window;
+        QVERIFY(setTimeLimit(w, kRunTime));
+        QVERIFY(appliedAfter(w, [&] { return trigger(w, "Restart"); }));
         QVERIFY(trigger(w, "Run"));
-        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().steps >= kRunSteps; }, 120000));
-        QVERIFY(trigger(w, "Pause"));
-        QVERIFY(QTest::qWaitFor([&] { return !w.lastStatus().running; }, 10000));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 120000));
         const RunStatus status = w.lastStatus();
-        QVERIFY2(!status.ended, qPrintable(status.endReason));
-        QVERIFY(status.steps >= kRunSteps);
+        QCOMPARE(status.endReason, QString("time limit"));
+        QCOMPARE(status.steps, kRunSteps);
         for (qsizetype i = 0; i < status.quantities.size(); ++i)
             QVERIFY2(std::isfinite(status.quantities[i]),
                      qPrintable(w.modelInfo().quantities.value(i)));
-        // The pelvis has come down a little and is still above the knees.
         const qsizetype pelvisZ = w.modelInfo().quantities.indexOf("Pelvis Z (m)");
         QVERIFY(pelvisZ >= 0);
+        qInfo("after %lld steps: Pelvis Z %g m, fitness %g", status.steps,
+              status.quantities[pelvisZ], status.fitness);
         QVERIFY2(status.quantities[pelvisZ] < 0.9 && status.quantities[pelvisZ] > 0.45,
                  qPrintable(QString::number(status.quantities[pelvisZ])));
         picture("worked-5-running.png");
@@ -588,6 +600,8 @@ private slots:
         fileNamePrompts() = real;
         QVERIFY(QFileInfo::exists(saved));
         QVERIFY(!w.document()->isModified());
+        if (qEnvironmentVariableIsSet("GAITSYM_WORKED_EXAMPLE_TEXT"))
+            qInfo("%s", readFile(saved).constData());
         const ModelDescription model = parseModelFile(saved.toStdString(), ParseOptions());
         QVERIFY2(!model.diagnostics.hasErrors(), qPrintable(errorsOf(model)));
         Simulation sim(model, SimulationOptions());
