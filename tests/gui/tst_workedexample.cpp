@@ -3,7 +3,8 @@
 // beside them, hips and knees, muscles, drivers and a foot contact through the element dialogs
 // from those markers, Model ▸ Mirror Every Left Element… for the right side, then Run and Save
 // As. The numbers the page quotes are checked here. With GAITSYM_WORKED_EXAMPLE_PICTURES set to
-// a folder, the window's picture after each step is saved there (tools/screenshot-worked-example.sh).
+// a folder, the window's picture after each step is saved there
+// (tools/screenshot-worked-example.sh).
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "PlotDock.h"
@@ -82,7 +83,10 @@ Eigen::Vector3d mirrored(Eigen::Vector3d v)
 
 QString describe(const Eigen::Vector3d &v)
 {
-    return QString("(%1, %2, %3)").arg(v.x(), 0, 'g', 12).arg(v.y(), 0, 'g', 12).arg(v.z(), 0, 'g', 12);
+    return QString("(%1, %2, %3)")
+        .arg(v.x(), 0, 'g', 12)
+        .arg(v.y(), 0, 'g', 12)
+        .arg(v.z(), 0, 'g', 12);
 }
 
 // What is wrong with `value` against `expected`, or nothing.
@@ -312,8 +316,8 @@ class TestWorkedExample : public QObject {
         QVERIFY(QDir().mkpath(m_pictures));
         const QString path = QDir(m_pictures).filePath(name);
         // A palette of 256 colours keeps each picture near 100 KB.
-        const QImage image = w.grab().toImage().convertToFormat(QImage::Format_Indexed8,
-                                                                Qt::ThresholdDither);
+        const QImage image =
+            w.grab().toImage().convertToFormat(QImage::Format_Indexed8, Qt::ThresholdDither);
         QVERIFY2(image.save(path, "PNG", 0), qPrintable(path));
     }
 
@@ -370,12 +374,13 @@ private slots:
             // Mass = density × the box's volume: 6 kg, 2.432 kg, 1.368 kg, to the single
             // precision that the mesh reader keeps vertices in (the pelvis: 5.99999818 kg).
             const double mass = kDensity * b.size.prod();
-            QVERIFY2(std::abs(body->mass - mass) < 1e-5 * mass,
-                     qPrintable(QString("%1: %2 kg, not %3").arg(b.body).arg(body->mass).arg(mass)));
+            QVERIFY2(
+                std::abs(body->mass - mass) < 1e-5 * mass,
+                qPrintable(QString("%1: %2 kg, not %3").arg(b.body).arg(body->mass).arg(mass)));
             QCOMPARE(attributeOf(w, "BODY", b.body, "Density"), QString("1000"));
             // The body is at its box's centre, the mesh where its file has it.
-            const QString wrong = offBy(QString(b.body) + "'s position", body->position, b.centre,
-                                        kMeshTolerance);
+            const QString wrong =
+                offBy(QString(b.body) + "'s position", body->position, b.centre, kMeshTolerance);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
         }
         picture("worked-1-meshes.png");
@@ -390,7 +395,8 @@ private slots:
         const FileNamePrompts real = fileNamePrompts();
         fileNamePrompts().openFileName = [csv](QWidget *, const QString &, const QString &,
                                                const QString &) { return csv; };
-        const bool applied = appliedAfter(w, [&] { return trigger(w, "Import Markers from CSV…"); });
+        const bool applied =
+            appliedAfter(w, [&] { return trigger(w, "Import Markers from CSV…"); });
         fileNamePrompts() = real;
         QVERIFY(applied);
         const ModelDescription model = parsedText(w);
@@ -415,15 +421,16 @@ private slots:
     void jointsMusclesAndFootFromTheMarkers()
     {
         MainWindow &w = *m_window;
-        QString problem = newElement(w, "JOINT",
-                                     {{"Type", "Hinge"},
-                                      {"ID", "LeftHip"},
-                                      {"Body1ID", "Pelvis"},
-                                      {"Body2ID", "LeftThigh"},
-                                      {"HingeAnchor", {}, {"LeftHipCentre"}, "world"},
-                                      {"HingeAxis", {}, {"LeftHipCentre", "LeftHipLateral"}, "world"},
-                                      {"ParamLoStop", "-1"},
-                                      {"ParamHiStop", "1"}});
+        QString problem =
+            newElement(w, "JOINT",
+                       {{"Type", "Hinge"},
+                        {"ID", "LeftHip"},
+                        {"Body1ID", "Pelvis"},
+                        {"Body2ID", "LeftThigh"},
+                        {"HingeAnchor", {}, {"LeftHipCentre"}, "world"},
+                        {"HingeAxis", {}, {"LeftHipCentre", "LeftHipLateral"}, "world"},
+                        {"ParamLoStop", "-1"},
+                        {"ParamHiStop", "1"}});
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
         problem = newElement(w, "JOINT",
                              {{"Type", "Hinge"},
@@ -472,17 +479,17 @@ private slots:
             const MuscleDescription *m = byId(model.muscles, muscle);
             QVERIFY2(m, muscle);
             const QString id(muscle);
-            QString wrong =
-                offBy(id + "'s origin", m->strap.origin.world,
-                      byId(model.markers, id + "Origin")->worldPosition, 1e-12);
+            QString wrong = offBy(id + "'s origin", m->strap.origin.world,
+                                  byId(model.markers, id + "Origin")->worldPosition, 1e-12);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
             wrong = offBy(id + "'s insertion", m->strap.insertion.world,
                           byId(model.markers, id + "Insertion")->worldPosition, 1e-12);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
             QVERIFY(byId(model.drivers, id + "Driver"));
         }
-        QVERIFY2(attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin").startsWith("Pelvis -0.1 0.1 "),
-                 qPrintable(attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin")));
+        QVERIFY2(
+            attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin").startsWith("Pelvis -0.1 0.1 "),
+            qPrintable(attributeOf(w, "MUSCLE", "LeftHipExtensor", "Origin")));
         const GeomDescription *foot = byId(model.geoms, "LeftFoot");
         QVERIFY(foot);
         QVERIFY2(attributeOf(w, "GEOM", "LeftFoot", "Position").startsWith("LeftShank "),
@@ -515,6 +522,8 @@ private slots:
         QVERIFY(appliedAfter(w, [&] { return trigger(w, "Mirror Every Left Element…"); }));
         QVERIFY(*answered);
         QCOMPARE(seen, QStringList({"Left", "Right", "y"}));
+        // 2 bodies, 9 markers, 2 joints, 1 geom, 2 muscles, 2 drivers: one undo step.
+        QVERIFY(findAction(w, "Undo Mirror 18 Elements"));
 
         const ModelDescription model = parsedText(w);
         QVERIFY2(!model.diagnostics.hasErrors(), qPrintable(errorsOf(model)));
@@ -532,8 +541,9 @@ private slots:
                 continue;
             const BodyDescription *r = byId(model.bodies, right(b.id));
             QVERIFY2(r, qPrintable(right(b.id)));
-            QVERIFY2(std::abs(r->mass - b.mass) < 1e-9 * b.mass,
-                     qPrintable(QString("%1: %2 kg, %3 kg").arg(right(b.id)).arg(r->mass).arg(b.mass)));
+            QVERIFY2(
+                std::abs(r->mass - b.mass) < 1e-9 * b.mass,
+                qPrintable(QString("%1: %2 kg, %3 kg").arg(right(b.id)).arg(r->mass).arg(b.mass)));
             const QString wrong =
                 offBy(right(b.id) + "'s position", r->position, mirrored(b.position), 1e-12);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
@@ -571,16 +581,21 @@ private slots:
         // No RightThigh.obj: the left mesh, drawn mirrored.
         QVERIFY(attributeOf(w, "BODY", "RightThigh", "GraphicFile").endsWith("LeftThigh.obj"));
         QCOMPARE(attributeOf(w, "BODY", "RightThigh", "Scale"), QString("1 -1 1"));
-        // The right drivers half a cycle on.
+        // The right drivers half a cycle later.
         QCOMPARE(attributeOf(w, "DRIVER", "RightHipExtensorDriver", "TargetID"),
                  QString("RightHipExtensor"));
+        QCOMPARE(attributeOf(w, "DRIVER", "RightHipExtensorDriver", "PhaseDelay"), QString("0.5"));
+        // A reflection turns the other way: the right knee's axis is −Y, its stops [−2, 0.1].
+        QCOMPARE(attributeOf(w, "JOINT", "RightKnee", "HingeAxis"), QString("0 -1 0"));
+        QCOMPARE(attributeOf(w, "JOINT", "RightKnee", "ParamLoStop"), QString("-2"));
+        QCOMPARE(attributeOf(w, "JOINT", "RightKnee", "ParamHiStop"), QString("0.1"));
         QCOMPARE(w.modelInfo().bodies.size(), qsizetype(5));
         picture("worked-4-mirrored.png");
     }
 
     // Step 5. Simulation ▸ Time Limit… 0.5 s, Restart, Run: the run ends at the time limit after
-    // 5001 steps, without a numerical failure, every quantity finite and the pelvis off the
-    // floor; File ▸ Save As… writes a file that loads without errors and runs as far.
+    // 5001 steps, without a numerical failure, every quantity finite and the pelvis down to
+    // 0.465 m; File ▸ Save As… writes a file that loads without errors and runs as far.
     void theModelRunsAndIsSaved()
     {
         MainWindow &w = *m_window;
@@ -598,11 +613,9 @@ private slots:
                      qPrintable(w.modelInfo().quantities.value(i)));
         const qsizetype pelvisZ = w.modelInfo().quantities.indexOf("Pelvis Z (m)");
         QVERIFY(pelvisZ >= 0);
-        qInfo("after %lld steps: Pelvis Z %g m, fitness %g", status.steps,
-              status.quantities[pelvisZ], status.fitness);
         // The drivers are not tuned: the knees fold and the pelvis comes down from 0.9 m, but
-        // the legs keep it off the floor.
-        QVERIFY2(status.quantities[pelvisZ] < 0.8 && status.quantities[pelvisZ] > 0.2,
+        // the legs keep it off the floor, at 0.465 m (docs/gui.md quotes it).
+        QVERIFY2(std::abs(status.quantities[pelvisZ] - 0.465) < 0.001,
                  qPrintable(QString::number(status.quantities[pelvisZ])));
         picture("worked-5-running.png");
 
@@ -614,14 +627,13 @@ private slots:
         fileNamePrompts() = real;
         QVERIFY(QFileInfo::exists(saved));
         QVERIFY(!w.document()->isModified());
-        if (qEnvironmentVariableIsSet("GAITSYM_WORKED_EXAMPLE_TEXT"))
-            qInfo("%s", readFile(saved).constData());
         const ModelDescription model = parseModelFile(saved.toStdString(), ParseOptions());
         QVERIFY2(!model.diagnostics.hasErrors(), qPrintable(errorsOf(model)));
         Simulation sim(model, SimulationOptions());
         for (long long i = 0; i < kRunSteps; ++i) {
             sim.step();
-            QVERIFY2(!sim.testForCatastrophe(), qPrintable(QString::fromStdString(sim.endReason())));
+            QVERIFY2(!sim.testForCatastrophe(),
+                     qPrintable(QString::fromStdString(sim.endReason())));
         }
     }
 };
