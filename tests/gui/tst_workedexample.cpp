@@ -12,16 +12,13 @@
 
 #include "config/ModelDescription.h"
 #include "config/ModelReferences.h"
-#include "config/StringGrammar.h"
 #include "config/XmlReader.h"
 #include "sim/Simulation.h"
 
-#include <QAbstractItemView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
-#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QTemporaryDir>
@@ -383,6 +380,8 @@ private slots:
                 offBy(QString(b.body) + "'s position", body->position, b.centre, kMeshTolerance);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
         }
+        // Nothing touches the floor yet.
+        QVERIFY2(statusText(w).contains("[no-contacts]"), qPrintable(statusText(w)));
         picture("worked-1-meshes.png");
     }
 
@@ -494,6 +493,8 @@ private slots:
         QVERIFY(foot);
         QVERIFY2(attributeOf(w, "GEOM", "LeftFoot", "Position").startsWith("LeftShank "),
                  qPrintable(attributeOf(w, "GEOM", "LeftFoot", "Position")));
+        // With a foot on the floor the no-contacts warning of step 1 has gone.
+        QVERIFY2(statusText(w).contains("3 bodies, 0 warning(s)"), qPrintable(statusText(w)));
         picture("worked-3-left-side.png");
     }
 
