@@ -836,6 +836,7 @@ int runConstructionTests(int argc, char **argv); // tst_construction.cpp
 int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
 int runMarkerTests(int argc, char **argv);       // tst_markers.cpp
 int runPosingTests(int argc, char **argv); // tst_posing.cpp
+int runWorkedExampleTests(int argc, char **argv); // tst_workedexample.cpp
 
 int main(int argc, char **argv)
 {
@@ -871,6 +872,8 @@ int main(int argc, char **argv)
         result |= runMarkerTests(argc, argv);
     if (wanted("TestPosing"))
         result |= runPosingTests(argc, argv);
+    if (wanted("TestWorkedExample"))
+        result |= runWorkedExampleTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;
