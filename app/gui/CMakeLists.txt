@@ -12,6 +12,7 @@ add_library(gaitsym_gui_lib STATIC
     MainWindow.cpp
     ModelDocument.cpp
     ModelEditor.cpp
+    OptimisationDock.cpp
     Preferences.cpp
     PlotDock.cpp
     SimulationWorker.cpp

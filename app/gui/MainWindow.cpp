@@ -15,6 +15,7 @@
 #include "ModelEditor.h"
 #include "MovieWriter.h"
 #include "OffscreenRenderer.h"
+#include "OptimisationDock.h"
 #include "PlotDock.h"
 #include "ViewControl.h"
 
@@ -396,6 +397,19 @@ void MainWindow::buildMenus()
     connect(addWithKeys(file, "&Open…", standardKeys(QKeySequence::Open)), &QAction::triggered,
             this, &MainWindow::openDialog);
     m_recentMenu = file->addMenu("Open &Recent");
+    file->addSeparator();
+    m_optimisation = new OptimisationDock(this);
+    addDockWidget(Qt::RightDockWidgetArea, m_optimisation);
+    m_optimisation->hide(); // until a folder is opened (or the saved layout shows it)
+    m_optimisation->addActions(file, [this](const QString &start) {
+        return fileNamePrompts().existingFolder(
+            this, "Open an optimisation output folder (gaitsym optimise --output-dir)",
+            start.isEmpty() ? QFileInfo(m_file).absolutePath() : start, QString());
+    });
+    connect(m_optimisation, &OptimisationDock::openModel, this, &MainWindow::openFile);
+    connect(m_optimisation, &OptimisationDock::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 10000); });
+    file->addSeparator();
     file->addAction("&Reload", QKeySequence("Ctrl+R"), this, &MainWindow::reload);
     connect(addWithKeys(file, "&Save", standardKeys(QKeySequence::Save, "Ctrl+S")),
             &QAction::triggered, this, &MainWindow::saveEditor);

@@ -34,6 +34,7 @@ class MeshImport;
 class MirrorCommand;
 class PosePanel;
 class ModelEditing;
+class OptimisationDock;
 class PlotDock;
 class ViewControl;
 
@@ -233,6 +234,8 @@ private:
     // ModelEditing's commands, and the Undo and Redo named after their steps.
     void buildElementCommands(QAction *undo, QAction *redo);
     PlotDock *m_plot = nullptr;
+    // An optimisation output folder (File ▸ Open Optimisation Folder…).
+    OptimisationDock *m_optimisation = nullptr;
     ViewControl *m_viewControl = nullptr;
     QMenu *m_viewMenu = nullptr;
 

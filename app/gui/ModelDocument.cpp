@@ -35,6 +35,9 @@ FileNamePrompts &fileNamePrompts()
         },
         [](QWidget *parent, const QString &caption, const QString &folder, const QString &filter) {
             return QFileDialog::getSaveFileName(parent, caption, folder, filter);
+        },
+        [](QWidget *parent, const QString &caption, const QString &folder, const QString &) {
+            return QFileDialog::getExistingDirectory(parent, caption, folder);
         }};
     return prompts;
 }

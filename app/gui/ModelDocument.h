@@ -29,6 +29,8 @@ struct FileNamePrompts {
     Single openFileName;
     Multiple openFileNames;
     Single saveFileName;
+    // An existing folder (the filter is not used).
+    Single existingFolder;
 };
 FileNamePrompts &fileNamePrompts();
 

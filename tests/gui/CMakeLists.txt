@@ -4,7 +4,7 @@ if(TARGET gaitsym_gui_lib)
     find_program(XVFB_RUN xvfb-run REQUIRED)
     add_executable(tst_gui tst_gui.cpp tst_window.cpp tst_editing.cpp tst_elementtree.cpp
         tst_modelbuilding.cpp tst_construction.cpp tst_mirror.cpp tst_markers.cpp
-        tst_posing.cpp tst_workedexample.cpp GuiTestSupport.h)
+        tst_posing.cpp tst_workedexample.cpp tst_optimisation.cpp GuiTestSupport.h)
     set_target_properties(tst_gui PROPERTIES AUTOMOC ON)
     target_link_libraries(tst_gui PRIVATE gaitsym_gui_lib simcore_meshes Qt6::Test)
     target_include_directories(tst_gui PRIVATE ${PROJECT_SOURCE_DIR}/tests/renderer

@@ -430,8 +430,12 @@ private slots:
         QVERIFY(panels);
         // The Pose dock opens hidden, until Model ▸ Pose… shows it.
         QVERIFY(trigger(w, "Pose…"));
+        // So does the Optimisation dock, until a folder is opened or its Panels entry shows it.
+        for (QAction *a : panels->actions())
+            if (a->text() == "Optimisation" && !a->isChecked())
+                a->trigger();
         const QList<QDockWidget *> docks = w.findChildren<QDockWidget *>();
-        QCOMPARE(docks.size(), 6); // Status, Model file, Elements, Plot, View, Pose
+        QCOMPARE(docks.size(), 7); // Status, Model file, Elements, Plot, View, Pose, Optimisation
         QCOMPARE(panels->actions().size(), docks.size());
         for (QDockWidget *dock : docks) {
             QVERIFY(dock->isVisible());
@@ -837,6 +841,7 @@ int runMirrorTests(int argc, char **argv); // tst_mirror.cpp
 int runMarkerTests(int argc, char **argv);       // tst_markers.cpp
 int runPosingTests(int argc, char **argv); // tst_posing.cpp
 int runWorkedExampleTests(int argc, char **argv); // tst_workedexample.cpp
+int runOptimisationTests(int argc, char **argv); // tst_optimisation.cpp
 
 int main(int argc, char **argv)
 {
@@ -874,6 +879,8 @@ int main(int argc, char **argv)
         result |= runPosingTests(argc, argv);
     if (wanted("TestWorkedExample"))
         result |= runWorkedExampleTests(argc, argv);
+    if (wanted("TestOptimisation"))
+        result |= runOptimisationTests(argc, argv);
     if (wanted("TestWindow"))
         result |= runWindowTests(argc, argv);
     return result;
