@@ -114,10 +114,10 @@ private slots:
         m_window.reset();
     }
 
-    // The knee typed to −30° moves the shank and the muscle in the view (nothing runs), and
+    // The knee's slider moved to −30° moves the shank and the muscle in the view (nothing runs), and
     // "Use this pose as the start" writes the shank's place and the knee's StartAngleReference
     // as one undo step; the model then loads with the knee at −30°.
-    void poseTypedIntoTheKneeBecomesTheStart()
+    void kneeSliderPoseBecomesTheStart()
     {
         MainWindow &w = *m_window;
         QVERIFY(openAndWait(w, m_model));
@@ -138,9 +138,12 @@ private slots:
         QVERIFY(QTest::qWaitFor([&] { return drawnBody(w, "Shank") == shankAtStart; }, 10000));
         const auto insertionAtStart = drawnInsertion(w, "Extensor");
         QVERIFY(insertionAtStart);
-        typeInto(box, "-30");
-        QCOMPARE(box->value(), -30.0);
+        // The knee's slider by its keys, as a user drags it: 30 pages of a degree down.
+        slider->setFocus();
+        for (int page = 0; page < 30; ++page)
+            QTest::keyClick(slider, Qt::Key_PageDown);
         QCOMPARE(slider->value(), -300); // tenths of a degree
+        QVERIFY(std::abs(box->value() + 30) < 1e-12);
         // The knee's Body2 turns the other way to the angle: +30° about y, about the anchor.
         const Eigen::Vector3d anchor(0, 0, 0.575);
         const Eigen::Vector3d posed =
