@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # GaitSym: one build for the simulation core, the command line and the tests.
 cmake_minimum_required(VERSION 3.24)
 project(GaitSym VERSION 0.1.0 LANGUAGES C CXX)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bounds: the world-space box of a scene's bodies and geoms, and the camera that frames it.
 #include "Bounds.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bounds: where a scene's drawn things are, in world coordinates, and the camera that frames
 // them: the desktop window's Frame the Model and the command line's default camera both use it.
 #pragma once

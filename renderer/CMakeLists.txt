@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # renderer: draws a Scene with OpenGL 3.3 core; headless through OSMesa. Depends on
 # simcore/scene (header-only data), Eigen, Qt6::Gui (images) and OSMesa, nothing else.
 set(GAITSYM_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Camera: where the viewer stands and what it sees, in GaitSym 2014's terms (field of view,
 // distance from the centre of interest) plus azimuth and elevation, and the projection that
 // the renderer and the tests share.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FrameClock: frames at fixed simulated-time intervals, whatever the step size or the speed
 // of the run. Frame k is due at the first state at or after t = k / fps (within half a step).
 // Shared by the command line's --frames/--movie and the desktop application's recording.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GlFunctions: resolving the entry points.
 #include "GlFunctions.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GlFunctions: the OpenGL 3.3 core entry points the renderer uses, resolved through the
 // current context's own loader (QOpenGLContext::getProcAddress on screen,
 // OSMesaGetProcAddress headless) so that it never matters which libGL the linker picked.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MovieWriter: streams frames to ffmpeg (H.264 in an MP4), which writes FILE.partial.EXT and
 // is renamed to FILE when it has finished, so a movie is whole or absent. Used by the command
 // line's --movie and the desktop application's Record Movie.

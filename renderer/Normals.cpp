@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Normals: crease-angle vertex normals.
 #include "Normals.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Normals: per-vertex normals for smooth shading, averaged across the edges no sharper than a
 // crease angle, so that a sphere is smooth and a box keeps its edges.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The OSMesa calls, kept apart from the renderer's GL headers (osmesa.h brings in the
 // compatibility-profile gl.h).
 #include <GL/osmesa.h>

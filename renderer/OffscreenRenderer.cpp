@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OffscreenRenderer: OSMesa context, framebuffers and read-back.
 #include "OffscreenRenderer.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OffscreenRenderer: draws Scenes without a display or GPU, through OSMesa (Mesa's software
 // rasteriser) with an OpenGL core-profile context, using the same Renderer and shaders as the
 // desktop viewport. Frames are multisampled into a framebuffer object and read back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Picking: rays through the picture and their hits on the bodies' meshes and boxes, the geoms'
 // shapes, and near the muscles' paths and the markers.
 #include "Picking.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Picking: the ray through a point of the camera's picture, and the nearest body surface it
 // meets (each body's mesh as drawn, or its placeholder box), or the nearest body, geom, muscle
 // or marker. The desktop viewport's 3D cursor is put where Shift + click picks a body; a plain

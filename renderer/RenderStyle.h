@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RenderStyle: what is drawn, and in which colours, sizes and light. The defaults are the
 // publication look (smooth shading, a key and a fill light, shadows on the floor, a sky);
 // gaitsym2014() gives GaitSym 2014's look (behaviour notes 5.3 and 5.4), with a floor and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Renderer: shapes, shaders and the draw list.
 #include "Renderer.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Renderer: draws a Scene with OpenGL 3.3 core into the framebuffer bound when draw() is
 // called, in whatever context is current (a QOpenGLWidget's, or OSMesa's offscreen). It keeps
 // the GPU copies of meshes between frames; one Renderer belongs to one context.

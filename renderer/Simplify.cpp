@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Simplify: vertex clustering on a grid.
 #include "Simplify.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Simplify: a coarse copy of a mesh by vertex clustering, for what needs only its outline
 // (the shadows on the floor), so that a software rasteriser draws a big mesh's shadow for a
 // fraction of the mesh's cost.

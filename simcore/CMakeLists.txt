@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # simcore: config -> description -> running world. No GUI, no OpenGL.
 add_library(simcore STATIC
     config/AttributeSchema.cpp

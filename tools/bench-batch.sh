@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitsym batch: evaluations per second of the bundled example with 1 and 2 worker processes and
 # 1 and 2 MPI ranks, and the share of an evaluation spent substituting, parsing and building.
 # Prints figures and appends them to tests/bench/results/batch-2core.csv. Run it on a machine

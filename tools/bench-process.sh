@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitsym as a whole process: installs this build into a temporary prefix (cmake --install) and
 # measures the installed gaitsym against a baseline commit's, built the same way (RelWithDebInfo,
 # its build tree's binary), in interleaved runs. Prints figures and appends them to

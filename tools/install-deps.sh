@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what GaitSym needs to build, run and test on Debian 12 (bookworm), from Debian's
 # packages. Uses sudo when not run as root.
 set -euo pipefail

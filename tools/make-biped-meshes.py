@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes resources/examples/biped/: the worked example's bone meshes (docs/gui.md, "A worked
 example"), closed boxes wound anticlockwise seen from outside, placed where the bones of a
 small two-legged model are (Z up, X forward, the left side at +Y), and its markers as CSV.

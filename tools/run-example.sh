@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the bundled example after a build: in gaitsym-gui when there is a display, otherwise
 # with the command line, writing a few frames and saying where they are.
 set -euo pipefail

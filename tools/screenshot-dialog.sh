@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Takes docs/element-dialog.png: the hinge joint's dialog of tests/gui/data/two-body-hinge.xml,
 # as tst_gui's dialogPictureForTheDocs opens it, under Xvfb. Run after a build.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Takes docs/gaitsym-gui.png: the main window with the bundled example after 5000 steps, under
 # Xvfb. Run after a build.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Takes docs/worked-1-meshes.png … docs/worked-5-running.png: the window after each step of
 # docs/gui.md's worked example, as tst_gui's TestWorkedExample does the steps, under Xvfb.
 # Run after a build.

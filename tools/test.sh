@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The whole test suite: installs dependencies, builds the normal (GCC) tree and the clang
 # AddressSanitizer/UndefinedBehaviorSanitizer tree, and runs CTest in both. Prints how long each
 # phase took. Exits non-zero if anything fails.

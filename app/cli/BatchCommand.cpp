@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BatchCommand: the options of `gaitsym batch`, the results file, progress and the choice of
 // engine (worker processes, or MPI ranks when started by mpirun).
 #include "BatchCommand.h"

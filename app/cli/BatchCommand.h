@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BatchCommand: `gaitsym batch`, every genome of a population evaluated over worker processes
 // (or MPI ranks under mpirun), the results in a TSV that a second run continues (docs/batch.md).
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitsym: the command-line program. It links what a simulation needs (simcore: Qt Core, ODE);
 # drawing comes from the run-time module libgaitsym-render.so (the renderer, OSMesa, Qt Gui) and
 # mesh reading from libgaitsym-mesh.so (simcore/), loaded when a run first needs them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CommandLine: parsing of every option of GaitSym 2014's `gaitsym` (notes section 1): the ones
 // implemented, the ones accepted and ignored with a warning, and the ones refused with a reason.
 #include "CommandLine.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CommandLine: GaitSym 2014's command-line options (kept so existing scripts work) and ours.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FrameOptions: what the command line asked to draw (frames, snapshots, a movie) and how the
 // camera is placed. Read by CommandLine, used by FrameOutput.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FrameOutput: frames, snapshots and movies of a command-line run.
 #include "FrameOutput.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FrameOutput: pictures of a command-line run: numbered PNG frames at fixed simulation-time
 // intervals (--frames), single snapshots (--snapshot), and a movie streamed to ffmpeg
 // (--movie), all drawn offscreen through OSMesa with the renderer the desktop uses, which is

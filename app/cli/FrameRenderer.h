@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FrameRenderer: what the command line's pictures need from the renderer, behind a plain
 // interface. It lives in the run-time module libgaitsym-render.so (RenderModule.cpp), which
 // brings OpenGL through OSMesa, LLVM and Qt Gui with it, so a run that draws nothing loads none

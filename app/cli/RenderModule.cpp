@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RenderModule: the run-time module libgaitsym-render.so: the command line's FrameRenderer on
 // the offscreen renderer (OSMesa), the camera and the movie writer.
 #include "FrameRenderer.h"

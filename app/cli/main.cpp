@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // gaitsym: runs a GaitSym model from the command line, with GaitSym 2014's options.
 #include "BatchCommand.h"
 #include "CommandLine.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # gaitsym-gui: the Qt Widgets desktop application around simcore and renderer.
 add_library(gaitsym_gui_lib STATIC
     construction/Markers.cpp

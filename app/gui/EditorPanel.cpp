@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // EditorPanel: the editor, its find bar and its buttons.
 #include "EditorPanel.h"
 

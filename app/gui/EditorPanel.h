@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // EditorPanel: the "Model file" dock's contents: the model editor with its XML colouring, a
 // find bar over it, and the Apply, Save and Save As buttons. The window's Edit menu drives it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: menus, docks, and the traffic with the simulation thread.
 #include "MainWindow.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: gaitsym-gui's window: the viewport, the status window of diagnostics, the model
 // editor, the run controls and the menus. The simulation runs on a worker thread
 // (SimulationWorker); this window only sends it requests and draws what it sends back.

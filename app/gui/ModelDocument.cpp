@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelDocument: the editor's file, its unsaved changes, and the questions before losing them.
 #include "ModelDocument.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelDocument: the model file that the editor shows. It knows the file's path, whether the
 // editor's text has unsaved changes, and what the file held when it was last read or written,
 // so that Save never writes over a newer file unseen. Every path that replaces the editor's

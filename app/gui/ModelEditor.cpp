@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelEditor: QPlainTextEdit with a line-number gutter.
 #include "ModelEditor.h"
 

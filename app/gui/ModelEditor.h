@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelEditor: the model file's text with line numbers in a gutter on the left, so that a
 // diagnostic's line can be found by eye as well as by clicking it.
 #pragma once

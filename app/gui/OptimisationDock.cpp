@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OptimisationDock: the convergence log read and plotted with Qt Charts, the folder polled for a
 // growing log (a rewrite by rename, as a resumed run does, is seen too), and a generation's best
 // model handed to the window to open.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OptimisationDock: an output folder of `gaitsym optimise` in the window (File ▸ Open
 // Optimisation Folder…). The "Optimisation" dock plots the folder's convergence log (best so far,
 // the generation's mean and worst, against the generation) and keeps it up to date while the run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PlotDock: a Qt Charts line series of the chosen quantity against simulated time.
 #include "PlotDock.h"
 

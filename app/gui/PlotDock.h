@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PlotDock: the "Plot" dock: one quantity chosen from a list (fitness, time, energies, body
 // positions, hinge angles, muscle tensions and activations) drawn against simulated time. The
 // simulation thread samples it at a fixed simulated-time interval and sends the samples with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Preferences: QSettings storage and the dialog.
 #include "Preferences.h"
 

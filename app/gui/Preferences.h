@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Preferences: the desktop application's settings, kept with QSettings under GaitSym 2014's
 // key names where it had them (behaviour notes 5.3), with its defaults.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SimulationWorker: loading, stepping and snapshots off the GUI thread.
 #include "SimulationWorker.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SimulationWorker: the simulation of the desktop application, living on its own thread.
 // Files are read and built there too, so the window stays responsive; the window asks for
 // work with queued calls and receives Scene snapshots and status to draw.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ViewControl: the two view discs, drawn with QPainter, and the click-to-preset mapping.
 #include "ViewControl.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ViewControl: GaitSym 2014's ViewControlWidget. Two discs, each half of the sphere of view
 // directions: on the left the side (the half facing −Y, X to the right and Z up), on the right
 // the top (the half facing +Z, X to the right and Y up). A click snaps to the nearest of the 114

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Viewport: QOpenGLWidget around the renderer.
 #include "Viewport.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Viewport: the OpenGL view of the main window. It draws the latest Scene snapshot with the
 // shared renderer, and turns the mouse into camera moves: left drag orbits, right drag pans,
 // the wheel zooms. Shift + left click puts the 3D cursor on the body under the mouse; X, Y and Z

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // XmlHighlighter: a line-by-line XML colouring, with comments spanning lines.
 #include "XmlHighlighter.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // XmlHighlighter: colours element names, attribute names, values and comments of a model file
 // in the editor.
 #pragma once

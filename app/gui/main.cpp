@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // gaitsym-gui: the desktop application. `gaitsym-gui [FILE]` opens FILE (the bundled example
 // when none is given). For scripts and tests: --run-steps N, --screenshot FILE.png (after
 // the steps) and --quit.

@@ -1,4 +1,5 @@
 #version 330 core
+// SPDX-License-Identifier: GPL-3.0-or-later
 // uMode 0: lit by up to four directional lights with the material's ambient, diffuse and
 // specular shares of the colour (GaitSym 2014: its four lights, 0.2/0.8/0.3 and shininess 20);
 // flat-shaded from the fragment's derivatives, or smooth from the interpolated normal.

@@ -1,4 +1,5 @@
 #version 330 core
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every object of the scene. Positions and normals (smooth shading); uMode 3 is the sky, a
 // quad placed by uModel in normalised device coordinates and pushed to the far plane, whose
 // vWorld is the far-plane point behind each corner.

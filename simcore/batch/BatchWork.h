@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BatchWork: what a batch hands to whichever engine evaluates it (worker processes on this
 // machine, or MPI ranks): the rows still to do, and where their results go. The engines differ
 // only in how genomes reach an Evaluator and results come back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CNumber: strtod and strtol in the "C" locale, for the genome and template readers.
 #include "CNumber.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CNumber: numbers read as GaitSym 2014 read them, with C's strtod and strtol, in the "C"
 // locale whatever the process's locale is (a desktop application's locale may use a decimal
 // comma).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluator: substitute, parse, build and run one genome, as `gaitsym -m` does, into a result.
 #include "Evaluator.h"
 

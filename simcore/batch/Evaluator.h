@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Evaluator: one genome of a batch, from template to score. The template's placeholders were
 // found once; per genome the evaluator substitutes, parses, builds and runs the same Simulation
 // the command line runs, writing no file of any kind, and turns every way a row can fail into a

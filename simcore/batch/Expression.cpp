@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Expression: a recursive-descent reader that gives GaitSym 2014's ExpressionParser results
 // (Expression.h lists the rules), and the evaluation of the tree it builds.
 #include "Expression.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Expression: GaitSym 2014's expression language for genome templates (behaviour notes section
 // 7), parsed once into a tree and evaluated for any number of genomes.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GenomeFile: the genome-file and population-file readers. Numbers are read with strtod's
 // syntax in the "C" locale, as GaitSym 2014's DataFile read them, but a whole token must be a
 // number: where DataFile turned "abc" into 0, this is a located error.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GenomeFile: the two ways genomes reach a template. A genome file is GaitSym's GA format
 // (behaviour notes section 7): the genome type, the gene count, then per gene its value, low
 // bound, high bound and mutation standard deviation, and for type -2 a fifth number, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GenomeTemplate: the scan for [[...]] (the first "]]" after a "[[" closes it, as GaitSym 2014's
 // strstr search does), the %.17e substitution, and the way back from a model diagnostic to the
 // template.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GenomeTemplate: a model file with [[expression]] placeholders (GaitSym 2014's "smart
 // substitution", behaviour notes section 7), scanned once into text pieces and parsed
 // expressions, then filled in for any number of genomes: each placeholder is replaced by its

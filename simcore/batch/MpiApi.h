@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MpiApi: the few MPI calls a batch needs, as a table of plain functions that the run-time module
 // libgaitsym-mpi.so (simcore/batch/MpiModule.cpp, linked with OpenMPI) fills in. `gaitsym` loads
 // the module only when it was started by mpirun or srun, so a plain run never loads MPI.

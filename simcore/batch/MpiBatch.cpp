@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MpiBatch: the coordinator (rank 0) and the workers (every other rank) of a batch under MPI.
 #include "MpiBatch.h"
 

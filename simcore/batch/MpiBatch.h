@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MpiBatch: a batch spread over MPI ranks (mpirun -np K gaitsym batch ...). Rank 0 reads the
 // population, hands rows out one at a time to whichever rank asks (dynamic load balancing: a
 // slow row holds up only its own rank), evaluates rows itself between serving the others, and

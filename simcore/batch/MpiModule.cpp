@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MpiModule: libgaitsym-mpi.so, the MPI calls of a batch run under mpirun (MpiApi.h).
 #include "MpiApi.h"
 

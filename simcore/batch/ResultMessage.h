@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ResultMessage: an evaluation's result as bytes, the same on both sides of a pipe or an MPI
 // message (the processes are the same program on machines of one kind, so numbers travel in
 // their native form).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ResultsFile: writing, reading back and ordering a batch's results TSV.
 #include "ResultsFile.h"
 

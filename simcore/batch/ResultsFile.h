@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ResultsFile: a batch's results TSV. The first line is a comment with the SHA-256 of the
 // template and of the population (and the corrections in force), so that a run continued with
 // the same --out can tell that the rows already there came from the same inputs; then the

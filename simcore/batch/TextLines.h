@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TextLines: byte offsets of a UTF-8 text to 1-based lines and columns and back. Columns count
 // UTF-16 code units, as the XML reader's do (config/XmlReader.cpp), so that a template's and a
 // model's locations agree. The table keeps line starts only; the text is passed to each call.

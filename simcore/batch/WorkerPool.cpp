@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // WorkerPool: the batch's worker processes on one machine. Each worker is this process forked
 // once, after the template was read, talking to the coordinator over a socket pair: the
 // coordinator sends a row's index, the worker answers with its encoded result. ODE cannot

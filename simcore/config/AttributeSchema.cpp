@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AttributeSchema: the table of every element's attributes, one row per attribute (and per
 // set of Type values where the meaning or the need differs), and the look-ups over it.
 #include "AttributeSchema.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AttributeSchema: one description of every element type's attributes (kind of value, need,
 // default, unit, help, the Type and Strap values each applies to, the one-of groups), as plain
 // data. It drives the element dialogs, and tst_attributeschema holds it against the parser.

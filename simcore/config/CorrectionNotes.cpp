@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CorrectionNotes: which elements use a computation that a correction would change.
 #include "CorrectionNotes.h"
 

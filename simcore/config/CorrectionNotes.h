@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CorrectionNotes: one note per correction not in force whose computation the model uses, so
 // that a user sees where GaitSym 2014's numbers are being reproduced.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Corrections: the table of corrections and the reading of a list of their names.
 #include "Corrections.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Corrections: the named corrections of GaitSym 2014's computations (behaviour notes section 9)
 // that a model opts into with GLOBAL Corrections or the command line's --corrections. With none,
 // every result is GaitSym 2014's; each correction changes one computation and nothing else.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Diagnostics: formatting and bookkeeping of located errors, warnings and notes.
 #include "Diagnostics.h"
 

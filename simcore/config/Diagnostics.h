@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Diagnostics: located errors, warnings and notes about a model file, collected rather than
 // thrown.
 #pragma once

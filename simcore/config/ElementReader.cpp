@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElementReader: attribute look-up and conversion with located diagnostics.
 #include "ElementReader.h"
 

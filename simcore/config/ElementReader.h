@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElementReader: typed, case-insensitive access to one element's attributes, reporting every
 // problem as a located diagnostic and warning about attributes nobody asked for.
 #pragma once

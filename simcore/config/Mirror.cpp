@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirror: each quantity's reflection, written from M = diag(±1) directly (no general matrix
 // products where a sign change is exact).
 #include "Mirror.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirror: the reflection of a model across the plane through the origin normal to world axis
 // x, y or z (IOCONTROL SanityCheckAxis), for each kind of quantity a model holds. The left/right
 // sanity check compares with it and the window's Mirror command writes with it.

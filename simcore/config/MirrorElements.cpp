@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MirrorElements: each attribute of a mirrored element is rewritten by the kind the attribute
 // schema gives it (IDs and references renamed; points, directions and orientations mirrored in
 // the frame they are written in; angles negated, stops swapped), with the few attributes whose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MirrorElements: the mirrored counterparts of a model's elements as model text (the window's
 // Mirror command): IDs and references with Left and Right swapped, and every value mirrored as
 // the attribute schema's kind of it says, with Mirror.h's reflection, the one the left/right

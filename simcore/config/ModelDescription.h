@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelDescription: everything a model file says, as plain resolved values (world coordinates
 // at the starting pose) with source locations. Built by parseModel(), consumed by Simulation.
 #pragma once

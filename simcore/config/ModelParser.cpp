@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelParser: reads a GAITSYMODE file into a ModelDescription, element by element in document
 // order (GLOBAL first, because its step size converts spring constants elsewhere).
 #include "CorrectionNotes.h"

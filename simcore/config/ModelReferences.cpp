@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelReferences: the references between elements, found with the attribute schema and the
 // parser's rules for reading IDs (ParseContext, ParseBody, ParseMuscle, ParseDriver,
 // ParseDataTarget), and the edits built on them.

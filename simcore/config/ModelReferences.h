@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelReferences: where the elements of a model text name each other, read as the parser reads
 // them, for the window's edits of the text: what else goes when an element is deleted, the
 // replacements that rename an element, fresh IDs, and where a new element goes.

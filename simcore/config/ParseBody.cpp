@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parsers for BODY and MARKER: mass properties, the starting pose in every string form of the
 // manual, velocities, bounds, damping and the graphics attributes.
 #include "ParseContext.h"

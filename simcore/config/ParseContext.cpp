@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ParseContext: ID registry and the position/orientation string grammar of the manual.
 #include "ParseContext.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ParseContext: state shared by the element parsers while one file is read: the ID registry,
 // the starting-pose frames of the bodies and markers seen so far, and the string grammar of
 // positions, directions and orientations that refer to them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser for DATATARGET: Scalar, Vector and Quaternion targets a run is scored against.
 #include "ParseContext.h"
 #include "StringGrammar.h"

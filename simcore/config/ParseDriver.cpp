@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parsers for DRIVER (Cyclic, Step, BoxCar, StackedBoxCar, Fixed) and CONTROLLER
 // (PIDMuscleLength): what drives the muscles.
 #include "ParseContext.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser for GEOM: Sphere, CappedCylinder and Box contact shapes and their contact parameters.
 #include "ParseContext.h"
 #include "StringGrammar.h"

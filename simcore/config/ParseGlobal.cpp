@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parsers for the model-wide elements: GLOBAL, IOCONTROL and ENVIRONMENT.
 #include "ParseContext.h"
 #include "Plausibility.h"

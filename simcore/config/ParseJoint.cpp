@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser for JOINT: Hinge, FloatingHinge, Ball, Fixed, Universal, AMotor and Slider.
 #include "ParseContext.h"
 #include "StringGrammar.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser for MUSCLE: the strap (the muscle's path) and the contraction model's parameters.
 #include "ParseContext.h"
 #include "StringGrammar.h"

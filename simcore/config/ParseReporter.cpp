@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser for REPORTER: Position, Torque and SwingClearanceAbort reporters.
 #include "ParseContext.h"
 #include "StringGrammar.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plausibility: the named checks of a model's start pose, each a warning with the element, the
 // numbers and what would be plausible.
 #include "Plausibility.h"

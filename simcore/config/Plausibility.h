@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plausibility: named checks of a model's start that say what is implausible before a night of
 // runs is wasted (a free-swinging knee, a 1,000 kg body with a pebble's inertia, a foot with no
 // contact geom). They run in `gaitsym --check` and in the desktop application, never in a plain

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SanityCheck: the left/right symmetry check. Each left quantity is mirrored by Mirror.h (the
 // reflection the window's Mirror command writes with) and compared with the right one: points
 // and inertia tensors directly, directions up to sign, orientations as rotation matrices, hinge

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SanityCheck: IOCONTROL SanityCheckLeft/Right/Axis, the left/right symmetry check of a model
 // built side by side: mirrored pairs of bodies, joints, geoms and muscles must agree.
 #pragma once

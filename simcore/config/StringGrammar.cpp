@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StringGrammar: strict parsing of numbers, angles, booleans and quaternion strings.
 #include "StringGrammar.h"
 

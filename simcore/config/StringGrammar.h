@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StringGrammar: the token-level grammar of GaitSym attribute values (numbers, angles with
 // d/r suffixes, booleans, quaternions including the angle-axis form).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // XmlReader: QXmlStreamReader-based reading of the root's child elements, keeping the file,
 // line and column of every element and attribute.
 #include "XmlReader.h"

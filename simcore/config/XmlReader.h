@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // XmlReader: reads a GAITSYMODE file into a flat list of elements with source locations.
 #pragma once
 

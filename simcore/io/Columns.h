@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Columns: appends tab-separated numbers (17 significant digits) to a dump row.
 #pragma once
 

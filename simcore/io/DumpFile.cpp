@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DumpFile: buffered, line-complete writing of dump rows.
 #include "DumpFile.h"
 

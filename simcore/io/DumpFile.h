@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DumpFile: one tab-separated per-element output file, written a whole line at a time.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // KinematicsFile: writing rows before each step (17 significant digits, tab after every value as
 // GaitSym 2014 wrote them) and reading them back with located errors.
 #include "KinematicsFile.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // KinematicsFile: the kinematics file of GaitSym 2014 (-K to write, -J to replay): a header,
 // then per row the time and each body's X Y Z Q0 Q1 Q2 Q3, bodies in alphabetical order.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelStateAttributes: a body's place and mass as a model-state file writes them.
 #include "ModelStateAttributes.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelStateAttributes: the values a model-state file writes for a body's place and mass,
 // shared by the model-state writer and the window's "Use this pose as the start".
 #pragma once

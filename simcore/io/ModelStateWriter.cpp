@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelStateWriter: writes the running model's current state as a model file that loads again
 // (behaviour notes 4.3): the original elements in document order with poses, velocities, joint
 // references and attachment offsets replaced. Written to a temporary file and renamed.

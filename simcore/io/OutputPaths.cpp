@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OutputPaths: whether a file name from a model file stays inside the output folder.
 #include "OutputPaths.h"
 

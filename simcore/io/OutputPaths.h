@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OutputPaths: the rule for files a model file names for writing (GLOBAL OutputModelStateFilename
 // and OutputKinematicsFile): they must stay inside the run's output folder, so that a shared
 // model cannot write over a user's other files.

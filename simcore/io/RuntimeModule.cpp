@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RuntimeModule: dlopen of the run-time modules, relative to the executable.
 #include "RuntimeModule.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RuntimeModule: the run-time modules (libgaitsym-mesh.so, libgaitsym-render.so) that a plain run
 // does not load. They are found relative to the running executable, in the modules' folder of the
 // install (${CMAKE_INSTALL_LIBDIR}/gaitsym beside bin/) or at the same relative place in the build

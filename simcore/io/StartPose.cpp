@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StartPose: the text edits that make a pose the model's start. A value written in a frame F
 // for an element riding with body O (a joint's anchor with its Body1, a muscle's origin with
 // its body) reads, after the pose, F1⁻¹ M_O F0 v: the pose's motion M_O of O applied to where

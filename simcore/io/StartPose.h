@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StartPose: a pose (sim/Posing.h) made the model's start, as edits of its text: the moved
 // bodies' Position and Quaternion in world coordinates (a body whose mass came from its mesh is
 // written with the computed values and Density="-1" first, as the model-state writer does),

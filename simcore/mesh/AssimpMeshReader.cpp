@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AssimpMeshReader: reads a mesh file with assimp into one indexed triangle list, vertices
 // joined by exact position across all of the file's meshes. Built twice: into the run-time module
 // libgaitsym-mesh.so that the command line loads when a model first reads a mesh, and linked

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MassProperties: volume integrals of a closed triangle mesh by the divergence theorem. Each
 // triangle with the reference point forms a signed tetrahedron whose volume, first moment and
 // second-moment (covariance) matrix are exact polynomials of its vertices (Tonon 2004, J. Math.

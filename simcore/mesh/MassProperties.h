@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MassProperties: exact mass, centre of mass and inertia of a closed triangle mesh of uniform
 // density (divergence theorem, one signed tetrahedron per triangle), and the closedness check.
 #pragma once

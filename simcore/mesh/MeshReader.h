@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MeshReader: the function that reads a mesh file's triangles. A plain command-line run reads no
 // mesh, so assimp is not linked into it: the reader comes from the run-time module
 // libgaitsym-mesh.so when a model first needs a mesh, unless a program links it in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TriangleMesh: reading meshes (checked for size here, read by the mesh reader: assimp, linked
 // in or loaded from its run-time module when first needed), and finding mesh files on disk.
 #include "TriangleMesh.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TriangleMesh: an indexed triangle mesh read from a file with assimp (OBJ, STL, PLY, ...),
 // with identical vertices joined so that edges can be matched, and the path search for meshes.
 #pragma once

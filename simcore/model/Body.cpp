@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Body: mass properties, starting state and damping set on an ODE body; its dump row.
 #include "Body.h"
 

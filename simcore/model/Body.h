@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Body: a rigid body of the model, owning its ODE body.
 #pragma once
 

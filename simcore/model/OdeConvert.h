@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OdeConvert: conversions between Eigen types and ODE's arrays, used only at the ODE boundary.
 #pragma once
 

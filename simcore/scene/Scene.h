@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Scene: a plain snapshot of everything drawable in a model at one instant. Filled by
 // SceneBuilder from a Simulation, drawn by the renderer; it knows nothing of ODE or OpenGL.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SceneBuilder: snapshots of a Simulation for drawing.
 #include "SceneBuilder.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SceneBuilder: makes Scene snapshots of a running Simulation. It loads each BODY's
 // GraphicFile once (through simcore/mesh), applies Scale, Offset and Clockwise, and reports a
 // mesh it cannot use as a located warning, drawing a placeholder box in its place.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Posing: forward kinematics down a model's joint tree from the start pose. Each joint's anchor
 // and axes are taken as the description gives them (world coordinates at the start pose), so a
 // child's motion is a rotation about its joint's anchor (or a slide along its axis) composed

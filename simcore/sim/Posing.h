@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Posing: a model's bodies moved by its joints' degrees of freedom, without simulating. The
 // joints form a tree from a fixed root (the world, when a joint holds a body to it, else
 // GLOBAL DistanceTravelledBodyID's body); a value per degree of freedom (a hinge's angle, a

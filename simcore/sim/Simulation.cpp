@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Simulation: building the ODE world from a description and stepping it in GaitSym 2014's order
 // (behaviour notes 3.1): collisions, joints, outputs before the step, the world step, time,
 // energies, dumps; then the end and abort checks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Simulation: the running model: ODE world and space, the elements built from a
 // ModelDescription, and one step in GaitSym 2014's order of operations.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Benchmarks: programs that print figures. They are built with everything but never run as tests.
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE simcore_meshes)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench_batch: evaluations per second of `gaitsym batch` on the bundled example (the hopper, as a
 // genome template with a driver's timing and value as genes) with 1 and 2 worker processes and
 // with 1 and 2 MPI ranks, in alternating rounds so that the machine's noise falls on all alike;

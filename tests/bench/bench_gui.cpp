@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench_gui: the desktop application's cost. Runs the bundled example to its end in the
 // command line's loop and in gaitsym-gui's window (as fast as possible, drawing every Stride
 // steps), and prints the viewport's frames per second and the share of wall time the GUI

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench_muscles: the per-step cost of 100 MinettiAlexanderComplete muscles on NPoint straps, as
 // time per muscle-step and as a share of the step, against the same model without muscles.
 // Prints figures; never fails on speed. Usage: bench_muscles [--seconds S] [--csv FILE]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench_process: gaitsym as a whole process, as optimisation scripts run it: the wall time and
 // peak resident memory of a 10-step pendulum run, and the chimpanzee's whole-process time less
 // its own simulation time (start-up, parsing and building), each against a baseline binary in

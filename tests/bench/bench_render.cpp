@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench_render: milliseconds per frame drawn offscreen through OSMesa (draw and read-back) in
 // two looks, GaitSym 2014's flat one and the default (smooth shading, shadows, sky), frames of
 // the two alternating in one run, with their ratio; the time to build a Scene snapshot, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // bench_step: steps per second of a model and the share of step() wall time spent outside ODE's
 // world step (collision detection counted as ours), with dumps off. Prints figures; never fails
 // on speed. Usage: bench_step [model.xml ...] [--seconds S] [--csv FILE] [--corrections LIST]

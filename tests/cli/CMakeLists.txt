@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Command-line tests: gaitsym run as scripts run it, and GaitSym 2014's reference outputs.
 # The bundled examples' expected scores (the hopper is the default model).
 foreach(example hopper walker)

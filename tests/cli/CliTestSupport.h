@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CliTestSupport: running gaitsym as a script would, and reading what it prints, for the command
 // line's test classes.
 #pragma once

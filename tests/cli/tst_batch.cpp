@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `gaitsym batch`: every genome of a population through worker processes or MPI ranks. The same
 // genome gives the bit-identical fitness whatever evaluates it (1, 2 or 4 workers, 1, 2 or 3
 // ranks, again, or `gaitsym -m` alone); a batch killed half way and run again loses and

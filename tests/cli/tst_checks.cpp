@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The plausibility checks from the command line: --check reports them (and --strict makes them
 // errors), the bundled examples and the shared chimpanzee give none, a plain run computes none
 // and reads no mesh for them, and --ignore-warning and the limit options work.

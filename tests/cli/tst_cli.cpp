@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The gaitsym command line, driven as a user's script would drive it: exit codes, messages,
 // output files and GaitSym 2014's options.
 #include <QCoreApplication>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Genome templates on the command line: `gaitsym -m template.xml -c genome.txt -s score.bin`,
 // as GaitSym 2014's optimisation scripts call it, gives bit for bit the score of the same
 // genome substituted by hand; `-c template.xml --genome genome.txt` is the same run; problems

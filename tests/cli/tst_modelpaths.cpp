@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Files a model names for writing (GLOBAL OutputModelStateFilename and OutputKinematicsFile)
 // stay inside the output folder: absolute paths, `..` that leaves it and symbolic links that
 // lead out are refused before anything is written, from a model file and from a model-state

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The gaitsym process as a whole: a plain run loads only what simulation needs, drawing and mesh
 // reading come from run-time modules (build tree and install tree), the plain model argument,
 // the subcommand words, the JSON summary's sorted keys, and the progress line on a terminal.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main of a module's test executable: runs every registered test class of the module, or
 // only the one that GAITSYM_TEST_CLASS names (for example GAITSYM_TEST_CLASS=TestMuscles
 // tst_simcore someFunction, since a function name alone is looked for in every class).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SchemaExamples: the elements that the attribute schema's example values name (config/
 // AttributeSchema.cpp), for tests that write an element from those examples.
 #pragma once

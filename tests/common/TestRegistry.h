@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TestRegistry: lets each tst_*.cpp of a module register its Qt Test class, so that one
 // executable per module runs them all.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz targets: the libFuzzer executables are built only with clang and the sanitizers (the
 # build-asan tree) and run by tools/test.sh for a fixed number of runs from a fixed seed and the
 # committed corpus. In every build, plain replay executables (the same target functions with a

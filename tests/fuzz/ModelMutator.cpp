@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelMutator: the mutation instructions of fuzz_mutate. Each instruction changes one number
 // to an extreme, one reference to another ID of the model, or drops, duplicates or moves one
 // element or attribute, so that nearly every input is still a well-formed model file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelMutator: reads a fuzz input as a sequence of mutation instructions and applies them to one
 // of a fixed set of valid models, attribute by attribute; shared by fuzz_mutate and its replay.
 #pragma once

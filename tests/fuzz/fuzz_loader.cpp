@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzz_loader: libFuzzer target feeding arbitrary bytes to the loader, the plausibility checks
 // and the builder; a model that loads is run for up to 200 steps. Any crash, sanitizer report or hang is a finding.
 #include "config/ModelDescription.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzz_mutate: libFuzzer target that mutates valid models attribute by attribute (see
 // ModelMutator.h) and runs each mutated model that loads for up to 300 steps or a quarter of a
 // second. Any crash, sanitizer report or hang is a finding.

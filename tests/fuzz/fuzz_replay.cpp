@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fuzz_replay: runs a fuzz target's LLVMFuzzerTestOneInput on every file given, or on every file
 // in the folders given, without libFuzzer, so that the regression corpus is replayed in every
 // build. Fails when no input was found; a crash or sanitizer report is the test failing.

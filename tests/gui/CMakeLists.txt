@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # GUI tests: the real widgets under Xvfb (QOpenGLWidget needs a real OpenGL context, which the
 # offscreen platform cannot give). Normal build only.
 if(TARGET gaitsym_gui_lib)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Helpers for the GUI tests: features are reached as a user reaches them, through the window's
 // menu actions found by their visible text, and modal questions are answered by clicking
 // their buttons.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Construction tools in the window (app/gui/construction/): meshes imported as bodies through
 // Model ▸ Import Meshes as Bodies… and New from Geometry, driven as a user drives them, and the
 // numbers they write checked against analytic values and the meshes themselves.

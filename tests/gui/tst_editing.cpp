@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The window's edits of the model text (app/gui/editing/): each changes only what it must, and
 // is one step of the editor's undo history.
 #include "editing/ModelTextEdits.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Elements dock and the Model menu (app/gui/editing/ElementTree): the tree lists the
 // editor's text by kind and Type and follows its edits, says why when it cannot, shares its
 // selection with the viewport both ways, and the Model menu's Visible and Write a Dump File act

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // gaitsym-gui's window driven through its real widgets under Xvfb: opening, running, stepping,
 // restarting, failed opens, the editor, the file watcher, drag and drop, views, following a
 // body, the viewport's picture against the offscreen renderer's, the 3D cursor and the live

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Markers in the window (app/gui/construction/Markers): made at the 3D cursor and moved to it,
 // listed in the Elements tree, edited by numbers, read from and written to marker files, and
 // taken into the joint and muscle dialogs' points and axes; driven as a user drives them, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Model ▸ Mirror Selected Elements… and Mirror Every Left Element… (app/gui/construction/Mirror.h),
 // driven as a user drives them: the dialog answered, the question before existing elements are
 // replaced, one undo step, and IOCONTROL's strings written when the model has none.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Building and changing a model through the window's element commands and dialogs, driven as a
 // user drives them: the menus by their visible text, the dialogs' fields by keys and clicks.
 #include "GuiTestSupport.h"

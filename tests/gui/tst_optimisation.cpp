@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // File ▸ Open Optimisation Folder… (app/gui/OptimisationDock.h), driven as a user drives it: an
 // output folder of `gaitsym optimise` opened through the menu, its convergence plotted, the plot
 // following the log as the run appends to it, and a generation's best model loaded and run

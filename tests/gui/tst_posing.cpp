@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Model ▸ Pose… (app/gui/construction/Posing.h), driven as a user drives it: the panel opened
 // from the menu, a value typed into a joint's box, the posed bodies and muscles drawn without
 // simulating, "Use this pose as the start" clicked, and the text's new values as one undo step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // gaitsym-gui's window as a newcomer meets it, driven through its menus' actions, clicks and
 // keys: every feature reachable, shortcuts that do not collide, no edit lost without a question,
 // the editor never older than its file, framing where the meshes are, plots by simulated time,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // docs/gui.md's worked example, done as a user does it: the bone meshes of
 // resources/examples/biped/ through File ▸ New from Geometry…, their markers from the CSV file
 // beside them, hips and knees, muscles, drivers and a foot contact through the element dialogs

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # renderer tests: drawn through OSMesa (no display), checked against hand-worked projections
 # and against committed golden images. Set GAITSYM_UPDATE_GOLDEN=1 to rewrite the golden images
 # on purpose (then look at them before committing).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ImageCompare: the golden-image tolerance shared by the renderer and GUI tests.
 #pragma once
 

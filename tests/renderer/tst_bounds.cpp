@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Scene bounds tests: the world box of bodies (mesh vertices moved by the pose, or placeholder
 // boxes) and geoms, against boxes worked out by hand.
 #include "Bounds.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Picking tests: the ray through a pixel, Möller–Trumbore against triangles worked by hand, and
 // the nearest body of a scene in its own frame, on its mesh or its placeholder box; spheres,
 // capsules and a ray's closest approach to a segment by hand, and the nearest element (body,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Renderer tests: pictures drawn through OSMesa, checked against what the camera predicts by
 // hand (a sphere's disc, a mesh's bounding box, the horizon), against the BODY mesh attributes'
 // documented effects, and against committed golden images.

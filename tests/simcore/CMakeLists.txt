@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # simcore tests: one executable running every test class of the module.
 add_executable(tst_simcore
     ${PROJECT_SOURCE_DIR}/tests/common/RegistryMain.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TestModels: small models written inline, as raw strings, and helpers to load and run them.
 #pragma once
 

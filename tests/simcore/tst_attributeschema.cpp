@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AttributeSchema against the parser: for every element type (and muscle type with strap type)
 // a model is written from the schema's own examples and parsed with an attribute observer;
 // every attribute the parser asks for must be described, and every described one asked for.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The pieces of a batch that need no process (batch/ResultsFile.h, ResultMessage.h,
 // Evaluator.h): a results line's columns and numbers, a results file read back to continue it
 // (a line cut short is dropped, other inputs refused), the rows put in order, a result carried

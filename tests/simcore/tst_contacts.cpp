@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Contacts: resting heights, friction on a slope, and how geom parameters combine.
 #include "TestModels.h"
 #include "TestRegistry.h"

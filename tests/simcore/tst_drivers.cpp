@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Drivers and the PIDMuscleLength controller: every driver type sampled against hand-worked
 // values, and the controller holding a loaded forearm's muscle at its target length.
 #include "TestModels.h"

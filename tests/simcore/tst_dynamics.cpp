@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Free fall, pendulum period and energy conservation against their analytic solutions.
 #include "TestModels.h"
 #include "TestRegistry.h"

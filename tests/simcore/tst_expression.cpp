@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GaitSym 2014's expression language for genome templates (batch/Expression.h): its odd
 // precedence (every operator below * and / at one level, left to right), unary minus before
 // '^', the index rounding of g() and v(), every function and constant, and the errors.

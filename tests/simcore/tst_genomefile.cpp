@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Genome files (GaitSym's GA format) and population files (batch/GenomeFile.h): what is read,
 // values used as given, type -2's fifth number with its warning, and located errors for
 // malformed files.

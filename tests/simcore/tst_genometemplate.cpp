@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Genome templates (batch/GenomeTemplate.h): [[expression]] anywhere in the text, replaced by
 // %.17e of its value; a missing ]], an expression that cannot be read or evaluated, and the
 // model's own diagnostics are located in the template.

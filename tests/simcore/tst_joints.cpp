@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Joints: each type keeps its constraint and frees what it should, checked against geometry and
 // analytic motion.
 #include "TestModels.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Input limits of the XML reader: the lengths of names, IDs and values, each a located error
 // that says which option raises it, and the nesting depth (read without recursion).
 #include "TestModels.h"

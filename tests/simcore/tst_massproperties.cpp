@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mass properties from meshes (BODY Density): exact polyhedral integrals against analytic
 // solids, the body placement, winding and closedness checks, and the model-state round trip.
 #include "TestModels.h"

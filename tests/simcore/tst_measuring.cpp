@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Measuring: data targets and kinematic-match scores, Torque and SwingClearanceAbort
 // reporters, the PIDTargetMatch controller and kinematics files, against hand-worked numbers.
 #include "TestModels.h"

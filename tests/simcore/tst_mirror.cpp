@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirroring (config/Mirror.h, config/MirrorElements.h): the reflection of each kind of value
 // worked by hand, mirrored elements as text, a mirrored side that moves as the mirror image of
 // the original, and the shared chimpanzee's left side mirrored over its right.

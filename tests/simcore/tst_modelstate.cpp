@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Model state: a state written part way through a run loads again and continues the run.
 #include "TestModels.h"
 #include "TestRegistry.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The muscle models against numbers worked by hand: isometric force, force-velocity, elastic
 // elements, slack tendons, activation kinetics, UGM heat rates and a spring-mass's energy.
 #include "TestModels.h"

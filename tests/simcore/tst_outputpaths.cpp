@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rule for files a model names for writing (io/OutputPaths.h): the path arithmetic on its
 // own, and a Simulation that is not built while a model-named file would leave its folder.
 #include "TestModels.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Parser: the string grammar of the manual (numbers, angles, quaternions, relative positions)
 // and located diagnostics for bad input.
 #include "TestModels.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The plausibility checks (config/Plausibility.h): for each, a model that trips it and one just
 // inside the line that does not, with the numbers of the message worked out by hand; and
 // IgnoreWarnings.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Posing (sim/Posing.h) and the pose made the model's start (io/StartPose.h): the joint tree
 // and its ranges, the kinematics against ODE's own joint angles, and models written with a pose
 // as their start that load with the posed angles and bodies.

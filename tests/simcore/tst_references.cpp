@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelReferences: the references between elements of a model text as the parser reads them,
 // what goes with a deleted element, renames, fresh IDs and where new elements go.
 #include "TestModels.h"

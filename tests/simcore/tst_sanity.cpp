@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The IOCONTROL left/right sanity check: mirrored pairs of bodies, joints, geoms and muscles,
 // on a small generated model (mirrored across Y or Z) and on the shared chimpanzee model.
 #include "TestModels.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Straps: path lengths against hand-worked geometry (polylines, tangents and arcs over one or two
 // cylinders), wrapping that engages and releases as a joint turns, and forces that sum to zero
 // and do the virtual work of the length change.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Soak test: a long run of the shared chimpanzee model in its own process (labels slow, soak).
 add_executable(tst_soak tst_soak.cpp)
 set_target_properties(tst_soak PROPERTIES AUTOMOC ON)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Soak: the shared chimpanzee model simulated for 20 s in one process. In the sanitizer build
 // nothing may leak or trip a sanitizer; in the normal build memory must stay flat: the peak
 // resident set (VmHWM) at 20 s within 5% of the peak at 5 s. (Memory is not compared under

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Markers: the marker commands of the Model menu, and marker files read and written. A marker's
 // coordinates are always converted through its body's pose at the model's start (the BODY's
 // Position and Quaternion as the parser reads them), which is the frame "BodyID x y z" means.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Markers: Model ▸ New Marker at Cursor, Move Marker to Cursor, and marker files (CSV, one marker
 // a row: MarkerID,BodyID,Frame,X,Y,Z) imported as MARKER elements and exported from them; each
 // command one undo step of the editor's text.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MeshImport: meshes measured (simcore/mesh), the choices asked, and the BODY elements written as
 // GaitSym 2014 requires them (behaviour notes 2.5 and 6), placed as insertionPoint says.
 #include "MeshImport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MeshImport: Model ▸ Import Meshes as Bodies… (and the import half of New from Geometry): each
 // mesh file becomes a BODY at its centre of mass, with the mass properties of the solid it
 // bounds at a density the user gives, written as numbers or as Density; all of it one undo step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirror: the dialog, the question before existing counterparts are replaced, and the edits
 // simcore's planMirror works out, made as one named step of the editor's undo history.
 #include "Mirror.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirror: Model ▸ Mirror Selected Elements… and Mirror Every Left Element…: the mirrored
 // counterparts of elements across the model's plane of symmetry (IOCONTROL SanityCheckLeft,
 // SanityCheckRight and SanityCheckAxis, written there when the model has none), made or

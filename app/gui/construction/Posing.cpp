@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Posing: the Pose panel. It works on the model as applied (the editor's text when it was last
 // loaded); moving a slider sends the posed bodies to the simulation thread to be drawn, and
 // "Use this pose as the start" refuses while the text has changes that are not applied.

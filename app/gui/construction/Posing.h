@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Posing: the Pose panel (Model ▸ Pose…): a slider and a value per degree of freedom of the
 // applied model's joint tree (simcore's sim/Posing.h), the posed bodies shown in the viewport
 // with the muscles following them and nothing simulated, Reset, and "Use this pose as the

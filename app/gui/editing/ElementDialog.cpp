@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElementDialog: one form row per described attribute of the element's Type and Strap, the
 // parser's word on the text OK would make, and the small plot of a driver's value.
 #include "ElementDialog.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElementDialog: the dialog that creates or edits one element of the model text. Its fields
 // come from the element's attribute description (config/AttributeSchema.h), so a described
 // attribute has a field without widget code of its own. What it shows as problems is what the

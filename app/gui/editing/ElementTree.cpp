@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElementTree: the editor's text read with the model reader into a tree of kinds, Types and IDs.
 #include "ElementTree.h"
 

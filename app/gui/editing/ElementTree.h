@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElementTree: the elements of the editor's text, grouped by kind (BODY, JOINT, MUSCLE...) and
 // within a kind by Type, re-read a moment after each edit. The window's element actions (the
 // Model menu) act on the element selected here or by a click in the viewport.

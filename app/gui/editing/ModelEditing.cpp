@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelEditing: each command works out its edits on a fresh parse of the editor's text, makes
 // them as one edit block and applies the model.
 #include "ModelEditing.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelEditing: the window's commands that build and change a model through its elements (New
 // Element, Edit, Rename, Duplicate, Delete), each made as one named step of the editor's undo
 // history and then applied to the running model, and the Undo and Redo actions' names.

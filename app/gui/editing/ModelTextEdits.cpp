@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelTextEdits: the text of an edit, found with Qt's XML reader, and its one undo step.
 #include "ModelTextEdits.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ModelTextEdits: edits the window makes to the model text on the user's behalf, each worked
 // out against the current text and made as one step of the editor's undo history, so that the
 // editor, the file and the running model never disagree and everything else the user wrote

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PIDMuscleLengthController: error = setpoint − length / NominalLength;
 // output = Kp e + Ki ∫e dt + Kd de/dt; activation = previous activation − output, in [0, 1].
 // The integral and the previous error restart whenever the setpoint changes, and at the first

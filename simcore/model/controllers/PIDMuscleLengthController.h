@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PIDMuscleLengthController: drives a muscle's activation so that its length follows the
 // driver's value (a length relative to NominalLength).
 #pragma once

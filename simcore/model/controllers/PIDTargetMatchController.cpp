@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PIDTargetMatchController: output = Kp e + Ki ∫e dt + Kd de/dt; activation = previous
 // activation − gain × output, in [0, 1] (behaviour notes 2.11), with the driver's value as the
 // gain. As in GaitSym 2014 the integral and the previous error restart at 0 at the first step

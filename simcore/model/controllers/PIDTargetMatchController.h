@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PIDTargetMatchController: drives a muscle's activation to reduce a data target's error.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PidTerms: the proportional-integral-derivative sum both controllers use.
 #pragma once
 

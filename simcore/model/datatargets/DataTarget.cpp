@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DataTarget: matching at target times, scores, interpolation and the shared dump.
 #include "DataTarget.h"
 

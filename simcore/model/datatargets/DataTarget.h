@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DataTarget: values a run is scored against at given times (DATATARGET), and the element
 // whose state is compared with them.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // QuaternionDataTarget: an orientation; the error is the angle (radians) between the target
 // and the actual orientation.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ScalarDataTarget: the current value of the DataType on the target element; the error is
 // actual − target.
 #include "ScalarDataTarget.h"

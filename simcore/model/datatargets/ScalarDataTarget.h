@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ScalarDataTarget: one quantity (a coordinate, a velocity, a hinge angle, an energy).
 #pragma once
 

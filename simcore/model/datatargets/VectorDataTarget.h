@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // VectorDataTarget: a position; the error is the Euclidean distance from the target point.
 #pragma once
 

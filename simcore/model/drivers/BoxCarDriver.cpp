@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BoxCarDriver, StackedBoxCarDriver (the sum of several box cars) and FixedDriver.
 #include "BoxCarDriver.h"
 

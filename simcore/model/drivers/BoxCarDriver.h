@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BoxCarDriver and StackedBoxCarDriver: rectangular pulses repeating every cycle.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CyclicDriver: the cycle is the sum of the durations; PhaseDelay (a fraction of the cycle)
 // shifts it so that the last values are used for the delay before the first ones:
 // t' = (t + cycle (1 − PhaseDelay)) mod cycle. With LinearInterpolation the value ramps from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CyclicDriver: values held (or interpolated) over successive durations, repeating.
 #pragma once
 

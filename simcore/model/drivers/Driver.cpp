@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Driver: range clipping and the dump shared by every driver type.
 #include "Driver.h"
 

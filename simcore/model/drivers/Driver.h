@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Driver: a time-dependent value applied to a muscle or controller every step.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StepDriver: value i holds from time i to time i+1 (before the first time, the first value);
 // with LinearInterpolation it ramps from value i to value i+1 between those times.
 #include "StepDriver.h"

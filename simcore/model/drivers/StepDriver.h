@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // StepDriver: values that start at absolute times; the last is held for ever.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Geom: ODE collision shapes with an offset from their body; the geom dump with its contacts.
 #include "Geom.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Geom: a contact shape (Sphere, CappedCylinder, Box) fixed to a body, and its contacts.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AMotorJoint: a one-axis user-mode angular motor fixed to body1; its angle (the twist of the
 // relative rotation about the axis since the start) is set every step for the stops.
 #include "AMotorJoint.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // AMotorJoint: an angular motor about one axis (stops, a velocity target with a torque limit).
 #pragma once
 

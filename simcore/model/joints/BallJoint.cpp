@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BallJoint: ODE ball joint; FixedEuler stops use ODE's Euler-mode angular motor (Axis0 on body1,
 // Axis2 on body2), UserEuler stops a user-mode motor whose three angles we compute as a
 // rotation about Axis0, then Axis1, then Axis2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // BallJoint: three rotational freedoms about an anchor, with optional Euler-angle stops.
 #pragma once
 

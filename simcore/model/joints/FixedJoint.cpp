@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FixedJoint: ODE fixed joint; its dump is the joint feedback (GaitSym 2014 wrote only a name).
 #include "FixedJoint.h"
 

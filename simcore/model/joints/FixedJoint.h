@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FixedJoint: welds two bodies in their starting pose.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FloatingHingeJoint: a user-mode angular motor whose two off-axis rotations are locked (a stop
 // range of zero width), leaving rotation about the axis and all three translations free. Stops on
 // the axis, when given, go on a third motor axis.

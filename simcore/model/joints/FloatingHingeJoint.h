@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // FloatingHingeJoint: rotation only about one axis, translation free (built from stock ODE).
 #pragma once
 

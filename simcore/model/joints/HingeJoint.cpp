@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HingeJoint: ODE hinge with GaitSym 2014's stop shifting (stops are given relative to the
 // reference pose; beyond ±π they mean no stop) and its stop-torque abort.
 #include "HingeJoint.h"

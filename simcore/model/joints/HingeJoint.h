@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // HingeJoint: one rotational freedom about an axis, with stops and stop-torque limits.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Joint: shared joint machinery: attachment, feedback columns, and the user-mode angular motor.
 #include "Joint.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Joint: the base of every JOINT type: the ODE joint, its feedback and its dump.
 #pragma once
 

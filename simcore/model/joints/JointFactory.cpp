@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // JointFactory: the one place that maps a JOINT Type to its class.
 #include "AMotorJoint.h"
 #include "BallJoint.h"

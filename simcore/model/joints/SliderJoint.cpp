@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SliderJoint: ODE slider; stops are given relative to the reference distance.
 #include "SliderJoint.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SliderJoint: one translational freedom along an axis, with stops.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UniversalJoint: ODE's universal joint with both axes as given (GaitSym 2014 used a Hinge2
 // joint and lost the second axis).
 #include "UniversalJoint.h"

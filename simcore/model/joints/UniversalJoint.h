@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UniversalJoint: two rotational freedoms about two perpendicular axes through an anchor.
 #pragma once
 

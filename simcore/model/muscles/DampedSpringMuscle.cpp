@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DampedSpringMuscle: tension = a·A·(E·ε + D·dε/dt) with ε = (L − L0)/L0, the strain rate
 // positive while lengthening (the manual's "dampingStress = −strainRate × Damping" counts the
 // rate positive while shortening). No tension while slack (ε ≤ 0) and none pushing, as in

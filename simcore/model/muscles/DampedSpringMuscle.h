@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DampedSpringMuscle: a spring-damper that can only pull (a ligament or a passive muscle),
 // scaled by its activation.
 #pragma once

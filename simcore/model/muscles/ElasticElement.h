@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ElasticElement: the Linear and Square spring laws of GaitSym's series and parallel elastic
 // elements, with the stiffness that gives the maximum isometric force at a given strain.
 #pragma once

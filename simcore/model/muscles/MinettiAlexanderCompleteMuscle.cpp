@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinettiAlexanderCompleteMuscle: Minetti & Alexander (1997, J. Theor. Biol. 186, 467-476)
 // contractile element with GaitSym's extensions, solved numerically each step:
 //   f0 = Fmax·(1 − 4(lpe/FibreLength − 1)²/Width)                     (force-length, ≥ 0)

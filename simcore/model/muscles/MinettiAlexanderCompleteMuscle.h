@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinettiAlexanderCompleteMuscle: the Minetti-Alexander contractile element with a force-length
 // curve, damped series and parallel elasticity, activation dynamics, balanced by a root finder.
 #pragma once

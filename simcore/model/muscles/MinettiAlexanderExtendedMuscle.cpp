@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinettiAlexanderExtendedMuscle: the contractile element of Minetti & Alexander (1997,
 // J. Theor. Biol. 186, 467-476, eq. 1-3) in series with a linear tendon and in parallel with a
 // linear parallel elastic element, each step balanced against the previous fibre length.

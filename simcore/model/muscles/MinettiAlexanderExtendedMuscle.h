@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinettiAlexanderExtendedMuscle: the Minetti-Alexander contractile element with linear series
 // and parallel elasticity and optional first-order activation kinetics (deprecated in GaitSym).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinettiAlexanderMuscle: the contractile element of Minetti, A. E. & Alexander, R. M. (1997)
 // A theory of metabolic costs for bipedal gaits. J. Theor. Biol. 186, 467-476, with the
 // muscle-tendon unit's length rate as the fibre velocity (no tendon).

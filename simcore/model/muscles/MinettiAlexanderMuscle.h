@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MinettiAlexanderMuscle: a contractile element with no elasticity.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Muscle: the base of every MUSCLE type: a strap for the path, a contraction model for the
 // tension, and the powers the energy accounting integrates.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // MuscleFactory: the one place that maps a MUSCLE Type to its class.
 #include "DampedSpringMuscle.h"
 #include "MinettiAlexanderCompleteMuscle.h"

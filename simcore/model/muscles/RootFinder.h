@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // RootFinder: Brent's bracketing root finder (R. P. Brent, Algorithms for Minimization without
 // Derivatives, 1973, ch. 4), used by the muscle models that balance their elements numerically.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UmbergerGerritsenMartinMuscle: Umberger, B. R., Gerritsen, K. G. M. & Martin, P. E. (2003)
 // A model of human muscle energy expenditure. Comput. Methods Biomech. Biomed. Eng. 6, 99-111,
 // with the contractile element of Nagano & Gerritsen (2001) as in Umberger's Fortran (no

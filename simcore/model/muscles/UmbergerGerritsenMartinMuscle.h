@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UmbergerGerritsenMartinMuscle: the Hill-type muscle and energy model of Umberger, Gerritsen
 // & Martin (2003), with series and parallel elasticity and first-order activation dynamics.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PositionReporter: world pose of a body-fixed point and frame.
 #include "PositionReporter.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PositionReporter: a point and orientation fixed to a body, reported in world coordinates.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reporter: the base of the REPORTER types: a measurement on a body, dumped every step.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SwingClearanceAbortReporter: aborts when height <= HeightThreshold and forward speed >=
 // VelocityThreshold (GaitSym 2014's rule).
 #include "SwingClearanceAbortReporter.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SwingClearanceAbortReporter: aborts the run when a point moves forward too fast too close
 // to the ground (a swing foot scuffing).
 #pragma once

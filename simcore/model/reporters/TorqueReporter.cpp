@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TorqueReporter: the moment arm is Σ (p − pivot) × u over the strap's force points on the
 // body (u the direction the tension pulls the body at p); the torque is the tension times it.
 // Both are given in world axes, in the body's axes and in the axis triad (the Axis, then two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TorqueReporter: the torque and moment arm of one muscle about a pivot on a body it pulls.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CylinderWrapStrap: GaitSym 2014's single-cylinder wrap. In the cylinder's frame each end's
 // tangent point follows from the right triangle (distance d from the axis, radius r): the
 // tangent length is d sin φ with φ = acos(r / d). The path leaves the origin anticlockwise about

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CylinderWrapStrap: a path from origin to insertion that wraps over an infinitely long
 // cylinder fixed to a body, when the straight line would cut through it.
 #pragma once

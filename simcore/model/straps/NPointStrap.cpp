@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // NPointStrap: the polyline's length; at each point the tension pulls along the adjacent
 // segments (at a via point, along both: a frictionless pulley).
 #include "NPointStrap.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // NPointStrap: a straight-segment path from the origin through via points to the insertion, as
 // a rope over frictionless pulleys (TwoPoint has no via points, ThreePoint one).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Strap: the shared length/velocity bookkeeping and force application.
 #include "Strap.h"
 

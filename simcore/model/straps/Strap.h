@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Strap: the path of a muscle between its attachments, its length and rate of change, and
 // the points where its tension acts on the bodies.
 #pragma once

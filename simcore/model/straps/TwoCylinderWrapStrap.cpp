@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TwoCylinderWrapStrap: the shortest taut path origin → cylinder 1 → cylinder 2 → insertion,
 // in the cylinders' frame (both axes along Z). Across the axes it is tangent segments and arcs;
 // unrolled, it is a straight line, so the height changes at a constant slope and the length is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TwoCylinderWrapStrap: a path from origin to insertion that wraps over two parallel,
 // infinitely long cylinders fixed to one body, when the straight line would cut through them.
 #pragma once
