@@ -1022,9 +1022,13 @@ void MainWindow::dropEvent(QDropEvent *event)
     const QList<QUrl> urls = event->mimeData()->urls();
     if (!urls.isEmpty() && urls.first().isLocalFile()) {
         event->acceptProposedAction();
-        // The question about unsaved text comes after the drop has finished.
+        // The question about unsaved text comes after the drop has finished. A folder is an
+        // optimisation's output folder, shown in the Optimisation dock.
         const QString path = urls.first().toLocalFile();
-        QTimer::singleShot(0, this, [this, path] { openFile(path); });
+        if (QFileInfo(path).isDir())
+            QTimer::singleShot(0, this, [this, path] { m_optimisation->openFolder(path); });
+        else
+            QTimer::singleShot(0, this, [this, path] { openFile(path); });
     }
 }
 

@@ -9,6 +9,7 @@
 #include "OptimisationDock.h"
 
 #include <QLabel>
+#include <QMimeData>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QStatusBar>
@@ -177,6 +178,21 @@ private slots:
         QTest::qWait(1200);
         QCOMPARE(ys(d->bestSeries()), (QList<double>{-2.5, -1.25, -0.75, -0.5}));
         QCOMPARE(d->generationList()->count(), 4);
+
+        // A folder dropped on the window is opened in the dock as well.
+        {
+            d->hide();
+            QMimeData data;
+            data.setUrls({QUrl::fromLocalFile(folder)});
+            QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &data, Qt::LeftButton, {});
+            QApplication::sendEvent(&w, &enter);
+            QVERIFY(enter.isAccepted());
+            QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &data, Qt::LeftButton, {});
+            QApplication::sendEvent(&w, &drop);
+            QVERIFY(QTest::qWaitFor([&] { return d->isVisible(); }, 5000));
+            QCOMPARE(d->folder(), QFileInfo(folder).absoluteFilePath());
+            QCOMPARE(d->bestSeries()->count(), 4);
+        }
 
         // Generation 1's best model, picked in the list and loaded by the File menu's action.
         d->generationList()->setFocus();
