@@ -292,18 +292,22 @@ void OptimisationDock::showLog()
                          selected == m_list->item(m_list->count() - 1)->data(Qt::UserRole).toInt());
     QList<QPointF> best, mean, worst;
     double low = std::numeric_limits<double>::infinity(), high = -low;
+    // A failed evaluation scores the lowest finite double (docs/optimise.md), which would
+    // squash every other value into a line: such means and worsts are left out of the plot.
+    auto plotted = [](double v) { return std::isfinite(v) && std::abs(v) < 1e300; };
     auto extend = [&](double v) {
-        if (std::isfinite(v)) {
+        if (plotted(v)) {
             low = std::min(low, v);
             high = std::max(high, v);
         }
     };
     m_list->clear();
     for (const ConvergenceRow &row : m_log.rows) {
-        best.append(QPointF(row.generation, row.best));
-        if (std::isfinite(row.mean))
+        if (plotted(row.best))
+            best.append(QPointF(row.generation, row.best));
+        if (plotted(row.mean))
             mean.append(QPointF(row.generation, row.mean));
-        if (std::isfinite(row.worst))
+        if (plotted(row.worst))
             worst.append(QPointF(row.generation, row.worst));
         extend(row.best);
         extend(row.mean);

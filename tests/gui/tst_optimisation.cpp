@@ -170,8 +170,12 @@ private slots:
         QVERIFY(d->summaryLabel()->text().contains("Generation 1, 64 evaluations"));
 
         // The run goes on: two more generations, then part of a third still being written.
-        QVERIFY(appendTo(logFile, row(2, 96, -0.75, -2, -6, 4.5)));
+        // Generation 2 had a failed evaluation, which scores the lowest finite double: its
+        // mean and worst are left out of the plot, which keeps its scale.
+        QVERIFY(appendTo(logFile, row(2, 96, -0.75, -5.6e306, -1.7976931348623157e308, 4.5)));
         QVERIFY(QTest::qWaitFor([&] { return d->bestSeries()->count() == 3; }, 5000));
+        QCOMPARE(d->worstSeries()->count(), 2);
+        QCOMPARE(d->meanSeries()->count(), 2);
         QCOMPARE(d->selectedGeneration(), 2); // the selection follows the latest
         QVERIFY(appendTo(logFile, row(3, 128, -0.5, -1, -2, 6) + "4\t160\t-0.2"));
         QVERIFY(QTest::qWaitFor([&] { return d->bestSeries()->count() == 4; }, 5000));
