@@ -99,6 +99,20 @@ else()
     message(STATUS "OpenMPI not found: gaitsym batch runs on one machine only")
 endif()
 
+# The optimiser: pagmo2's algorithms in the run-time module libgaitsym-optimise.so, loaded only by
+# `gaitsym optimise` (pagmo2 brings TBB and Boost.Serialization, which a plain run does not map).
+# The module sees the program only through OptimiserApi.h.
+find_package(pagmo CONFIG)
+if(pagmo_FOUND)
+    add_library(gaitsym-optimise MODULE batch/PagmoOptimiser.cpp)
+    target_link_libraries(gaitsym-optimise PRIVATE Pagmo::pagmo)
+    set_target_properties(gaitsym-optimise PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+        ${GAITSYM_BUILD_MODULE_DIR} CXX_VISIBILITY_PRESET hidden)
+    install(TARGETS gaitsym-optimise LIBRARY DESTINATION ${GAITSYM_INSTALL_MODULE_DIR})
+else()
+    message(STATUS "pagmo2 not found: gaitsym optimise is not built")
+endif()
+
 # Mesh reading with assimp. simcore reads meshes through MeshReader.h: the command line loads the
 # reader from the run-time module libgaitsym-mesh.so when a model first needs one; the desktop
 # application, the tests, the fuzzers and the benchmarks link simcore_meshes, which installs the

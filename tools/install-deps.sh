@@ -7,7 +7,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
     build-essential cmake ninja-build pkg-config git
     qt6-base-dev libqt6opengl6-dev qt6-charts-dev libgl-dev libosmesa6-dev xvfb xauth
-    libode-dev libeigen3-dev libassimp-dev zlib1g-dev libopenmpi-dev openmpi-bin
+    libode-dev libeigen3-dev libassimp-dev zlib1g-dev libopenmpi-dev openmpi-bin libpagmo-dev
     clang libclang-rt-14-dev llvm-14 python3
 )
 missing=()

@@ -32,6 +32,70 @@ namespace gaitsym {
 
 namespace {
 
+// The options of the plain command that batch and optimise take as they are, and whether each
+// has a value.
+const std::set<std::string> kForwardedWithValue = {
+    "-c", "--config", "--corrections", "-g", "--graphicsRoot", "--max-file-size",
+    "--max-elements", "--max-numbers", "--max-name-length", "--max-id-length",
+    "--max-value-length", "--max-mesh-size", "--max-mesh-vertices", "--max-mesh-triangles"};
+const std::set<std::string> kForwardedFlags = {"--allow-model-paths", "-N",
+                                               "--NewStylePositionInputs"};
+
+} // namespace
+
+// The cores this process may run on (a cluster job's allocation, taskset).
+int availableCores()
+{
+    cpu_set_t cpus;
+    CPU_ZERO(&cpus);
+    const int n = sched_getaffinity(0, sizeof cpus, &cpus) == 0
+                      ? CPU_COUNT(&cpus)
+                      : int(std::thread::hardware_concurrency());
+    return std::max(1, n);
+}
+
+std::string secondsText(double s)
+{
+    char text[32];
+    if (s >= 3600)
+        std::snprintf(text, sizeof text, "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
+    else if (s >= 60)
+        std::snprintf(text, sizeof text, "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
+    else
+        std::snprintf(text, sizeof text, "%.0fs", s);
+    return text;
+}
+
+std::string correctionsText(const CommandLineOptions &o)
+{
+    if (!o.corrections)
+        return "model";
+    std::string text;
+    for (const auto &name : o.corrections->names())
+        text += (text.empty() ? "" : ",") + name;
+    return text.empty() ? "none" : text;
+}
+
+ParseOptions parseOptionsOf(const CommandLineOptions &o)
+{
+    ParseOptions p;
+    p.limits = o.limits;
+    p.meshLimits = o.meshLimits;
+    p.newStyleInputs = o.newStyleInputs;
+    p.graphicsRoot = o.graphicsRoot;
+    p.sanityTolerance = o.sanityTolerance;
+    p.corrections = o.corrections;
+    return p;
+}
+
+bool isForwardedOption(const std::string &option, bool *takesValue)
+{
+    *takesValue = kForwardedWithValue.count(option) > 0;
+    return *takesValue || kForwardedFlags.count(option) > 0;
+}
+
+namespace {
+
 volatile std::sig_atomic_t gBatchStop = 0;
 extern "C" void onBatchSignal(int signal)
 {
@@ -45,14 +109,6 @@ struct BatchOptions {
     int jobs = 0; // 0: the number of cores
     bool jobsGiven = false;
 };
-
-// The options of the plain command that batch takes as they are, and whether each has a value.
-const std::set<std::string> kForwardedWithValue = {
-    "-c", "--config", "--corrections", "-g", "--graphicsRoot", "--max-file-size",
-    "--max-elements", "--max-numbers", "--max-name-length", "--max-id-length",
-    "--max-value-length", "--max-mesh-size", "--max-mesh-vertices", "--max-mesh-triangles"};
-const std::set<std::string> kForwardedFlags = {"--allow-model-paths", "-N",
-                                               "--NewStylePositionInputs"};
 
 enum class Parsed { Run, Help, Error };
 
@@ -124,28 +180,9 @@ Parsed parseBatchOptions(const std::vector<std::string> &args, BatchOptions &opt
         message = "gaitsym batch needs a results file (--out FILE.tsv)";
         return Parsed::Error;
     }
-    if (options.jobs == 0) {
-        // The cores this process may run on (a cluster job's allocation, taskset).
-        cpu_set_t cpus;
-        CPU_ZERO(&cpus);
-        options.jobs = sched_getaffinity(0, sizeof cpus, &cpus) == 0
-                           ? CPU_COUNT(&cpus)
-                           : int(std::thread::hardware_concurrency());
-        options.jobs = std::max(1, options.jobs);
-    }
+    if (options.jobs == 0)
+        options.jobs = availableCores();
     return Parsed::Run;
-}
-
-std::string secondsText(double s)
-{
-    char text[32];
-    if (s >= 3600)
-        std::snprintf(text, sizeof text, "%dh%02dm", int(s / 3600), int(std::fmod(s, 3600) / 60));
-    else if (s >= 60)
-        std::snprintf(text, sizeof text, "%dm%02ds", int(s / 60), int(std::fmod(s, 60)));
-    else
-        std::snprintf(text, sizeof text, "%.0fs", s);
-    return text;
 }
 
 // The batch's progress: on a terminal one line rewritten in place, otherwise a plain line
@@ -223,28 +260,6 @@ private:
     std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
     std::chrono::steady_clock::time_point m_last = m_start;
 };
-
-std::string correctionsText(const CommandLineOptions &o)
-{
-    if (!o.corrections)
-        return "model";
-    std::string text;
-    for (const auto &name : o.corrections->names())
-        text += (text.empty() ? "" : ",") + name;
-    return text.empty() ? "none" : text;
-}
-
-ParseOptions parseOptionsOf(const CommandLineOptions &o)
-{
-    ParseOptions p;
-    p.limits = o.limits;
-    p.meshLimits = o.meshLimits;
-    p.newStyleInputs = o.newStyleInputs;
-    p.graphicsRoot = o.graphicsRoot;
-    p.sanityTolerance = o.sanityTolerance;
-    p.corrections = o.corrections;
-    return p;
-}
 
 bool writeText(int fd, const std::string &text)
 {

@@ -89,13 +89,15 @@ std::string helpText()
     return R"(Usage: gaitsym [options] [MODEL.xml]
        gaitsym -m TEMPLATE.xml -c GENOME.txt [options]
        gaitsym batch -c TEMPLATE.xml --population P.tsv --out RESULTS.tsv [--jobs N]
+       gaitsym optimise -c TEMPLATE.xml --genome START.txt --algorithm NAME --output-dir DIR
 Runs a GaitSym model (a GAITSYMODE XML file) and prints its score. The model is given with -c
 or as a plain argument; a genome template is filled in from a genome file first.
 
 Subcommands (the first argument; a model file of such a name is given as -c batch or ./batch):
   batch                     evaluate every genome of a population with a genome template,
                             over worker processes or MPI ranks (gaitsym batch --help)
-  optimise, optimize        kept for the optimiser of a later version
+  optimise, optimize        search a genome template's genes for the best score with one of
+                            pagmo2's algorithms (gaitsym optimise --help)
 
 Options kept from GaitSym 2014:
   -c,  --config FILE                 the model file (default: the bundled example); with -m,
@@ -226,11 +228,10 @@ CommandLineResult parseCommandLine(const std::vector<std::string> &args)
     std::string cameraOption; // the last camera or frame-size option given
     std::string templateFile; // -m: then -c is the genome, as in GaitSym 2014
     // A first argument that is exactly a subcommand word is a subcommand.
-    // (main() runs `batch` before it gets here.)
+    // (main() runs the subcommands before it gets here.)
     if (!args.empty() && (args[0] == "batch" || args[0] == "optimise" || args[0] == "optimize"))
-        return fail("gaitsym " + args[0] +
-                    " is a subcommand that this version does not have yet (a model file named " +
-                    args[0] + " is given as -c " + args[0] + " or ./" + args[0] + ")");
+        return fail("gaitsym " + args[0] + " is a subcommand (a model file named " + args[0] +
+                    " is given as -c " + args[0] + " or ./" + args[0] + ")");
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         auto is = [&](const char *shortName, const char *longName) {

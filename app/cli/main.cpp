@@ -2,6 +2,7 @@
 #include "BatchCommand.h"
 #include "CommandLine.h"
 #include "FrameOutput.h"
+#include "OptimiseCommand.h"
 
 #include "batch/GenomeFile.h"
 #include "batch/GenomeTemplate.h"
@@ -253,6 +254,8 @@ int main(int argc, char **argv)
     std::vector<std::string> arguments(argv + 1, argv + argc);
     if (!arguments.empty() && arguments[0] == "batch")
         return runBatchCommand({arguments.begin() + 1, arguments.end()});
+    if (!arguments.empty() && (arguments[0] == "optimise" || arguments[0] == "optimize"))
+        return runOptimiseCommand({arguments.begin() + 1, arguments.end()});
     CommandLineResult command = parseCommandLine(arguments);
     if (command.action == CommandLineResult::Help) {
         std::cout << helpText();

@@ -10,6 +10,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace gaitsym {
 
@@ -171,6 +172,25 @@ std::optional<Genome> readGenomeText(const std::string &text, const std::string 
             genome.circular.push_back(numbers[4] != 0);
     }
     return genome;
+}
+
+std::string genomeFileText(const Genome &like, const std::vector<double> &values)
+{
+    auto number = [](double v) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.17g", v);
+        return std::string(text);
+    };
+    std::string text = std::to_string(like.type) + "\n" + std::to_string(values.size()) + "\n";
+    for (size_t g = 0; g < values.size(); ++g) {
+        text += number(values[g]);
+        for (const auto *column : {&like.lowBounds, &like.highBounds, &like.standardDeviations})
+            text += "\t" + number(g < column->size() ? (*column)[g] : 0.0);
+        if (like.type == -2)
+            text += g < like.circular.size() && like.circular[g] ? "\t1" : "\t0";
+        text += "\n";
+    }
+    return text;
 }
 
 std::optional<Genome> readGenomeFile(const std::string &path, DiagnosticList &diagnostics,

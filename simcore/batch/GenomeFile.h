@@ -28,6 +28,11 @@ std::optional<Genome> readGenomeText(const std::string &text, const std::string 
 std::optional<Genome> readGenomeFile(const std::string &path, DiagnosticList &diagnostics,
                                      std::int64_t maxBytes = 256LL * 1024 * 1024);
 
+// A genome file's text for `values` with the bounds, deviations, type and circular flags of
+// `like` (the file an optimisation started from), each number printed with %.17g so that it is
+// read back as the same double.
+std::string genomeFileText(const Genome &like, const std::vector<double> &values);
+
 // One genome of a population file.
 struct PopulationRow {
     int row = 0;  // 1-based, counting genome lines only

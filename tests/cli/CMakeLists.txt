@@ -9,7 +9,8 @@ foreach(example hopper walker)
     set(GAITSYM_${upper}_SCORE "${score}")
 endforeach()
 add_executable(tst_cli ${PROJECT_SOURCE_DIR}/tests/common/RegistryMain.cpp tst_cli.cpp
-    tst_process.cpp tst_modelpaths.cpp tst_checks.cpp tst_genome.cpp tst_batch.cpp)
+    tst_process.cpp tst_modelpaths.cpp tst_checks.cpp tst_genome.cpp tst_batch.cpp
+    tst_optimise.cpp)
 set_target_properties(tst_cli PROPERTIES AUTOMOC ON)
 target_include_directories(tst_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(tst_cli PRIVATE Qt6::Core Qt6::Gui Qt6::Test)

@@ -23,9 +23,19 @@ using namespace clitest;
 
 namespace {
 
-// MPI (libmpi, through libgaitsym-mpi.so) is loaded only by a batch that mpirun started.
-const QStringList kHeavy = {"libOSMesa", "libLLVM", "libQt6Gui", "libQt6DBus", "libassimp",
-                            "libmpi", "libgaitsym-mpi"};
+// MPI (libmpi, through libgaitsym-mpi.so) is loaded only by a batch that mpirun started;
+// pagmo2 with TBB and Boost.Serialization (through libgaitsym-optimise.so) only by optimise.
+const QStringList kHeavy = {"libOSMesa",
+                            "libLLVM",
+                            "libQt6Gui",
+                            "libQt6DBus",
+                            "libassimp",
+                            "libmpi",
+                            "libgaitsym-mpi",
+                            "libpagmo",
+                            "libtbb",
+                            "libboost_serialization",
+                            "libgaitsym-optimise"};
 
 // A closed unit cube (12 triangles, outward winding) and a model whose body takes its mass
 // properties from it at 1000 kg/m³: mass 1 kg.
