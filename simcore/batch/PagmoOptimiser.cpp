@@ -39,6 +39,18 @@ double objectiveOf(double score)
     return std::isfinite(score) ? -score : DBL_MAX;
 }
 
+// pagmo2's exceptions say "function: ... where: FILE, LINE what: MESSAGE" over several lines: the
+// message alone.
+std::string messageOf(const std::exception &e)
+{
+    const std::string text = e.what();
+    const size_t what = text.find("what: ");
+    std::string message = what == std::string::npos ? text : text.substr(what + 6);
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+        message.pop_back();
+    return message;
+}
+
 // How the problem answers while a generation is evolved.
 struct GenerationContext {
     enum class Mode { Record, Answer, Direct } mode = Mode::Direct;
@@ -337,7 +349,7 @@ public:
                 population.push_back(genomes[i], {objectiveOf(scores[i])});
             m_population = std::move(population);
         } catch (const std::exception &e) {
-            error = std::string("pagmo2: ") + e.what();
+            error = std::string("pagmo2: ") + messageOf(e);
             return GenerationOutcome::Failed;
         }
         return GenerationOutcome::Done;
@@ -373,7 +385,7 @@ public:
         } catch (const std::exception &e) {
             if (context.stopped)
                 return GenerationOutcome::Stopped;
-            error = std::string("pagmo2's ") + m_settings.algorithm + ": " + e.what();
+            error = std::string("pagmo2's ") + m_settings.algorithm + ": " + messageOf(e);
             return GenerationOutcome::Failed;
         }
         return GenerationOutcome::Done;
@@ -403,7 +415,7 @@ public:
             }
             bytes = stream.str();
         } catch (const std::exception &e) {
-            error = std::string("the optimiser's state could not be serialised: ") + e.what();
+            error = std::string("the optimiser's state could not be serialised: ") + messageOf(e);
             return false;
         }
         return true;
@@ -438,7 +450,7 @@ public:
             m_population = std::move(population);
         } catch (const std::exception &e) {
             error = std::string("the checkpoint cannot be read (pagmo2's serialisation: ") +
-                    e.what() + ")";
+                    messageOf(e) + ")";
             return false;
         }
         return true;
@@ -460,10 +472,16 @@ std::unique_ptr<Optimiser> create(const OptimiserSettings &settings, std::string
     OptionValues values;
     if (!values.read(settings.algorithm, settings.options, error))
         return nullptr;
+    if ((settings.algorithm == "cmaes" || settings.algorithm == "de") &&
+        settings.populationSize < 5) {
+        error = settings.algorithm + " needs a population of at least 5 (--population-size " +
+                std::to_string(settings.populationSize) + ")";
+        return nullptr;
+    }
     try {
         return std::make_unique<PagmoOptimiser>(settings, makeAlgorithm(settings, values));
     } catch (const std::exception &e) {
-        error = "pagmo2 refuses the options of " + settings.algorithm + ": " + e.what();
+        error = "pagmo2 refuses the options of " + settings.algorithm + ": " + messageOf(e);
         return nullptr;
     }
 }

@@ -19,3 +19,7 @@ target_link_libraries(bench_process PRIVATE Qt6::Core)
 # (tools/bench-batch.sh runs it).
 add_executable(bench_batch bench_batch.cpp)
 target_link_libraries(bench_batch PRIVATE simcore_batch simcore_meshes)
+# gaitsym optimise with 1 and 2 worker processes, and the optimiser's own share of a generation
+# (tools/bench-optimise.sh runs it).
+add_executable(bench_optimise bench_optimise.cpp)
+target_link_libraries(bench_optimise PRIVATE Qt6::Core)
