@@ -56,7 +56,7 @@ struct OptimiseOptions {
     unsigned seed = 1;
     int jobs = 0;
     // Which were given (a resume takes the others from the checkpoint).
-    bool populationSizeGiven = false, seedGiven = false;
+    bool populationSizeGiven = false, seedGiven = false, jobsGiven = false;
 };
 
 enum class Parsed { Run, Help, Error };
@@ -144,6 +144,7 @@ Parsed parseOptimiseOptions(const std::vector<std::string> &args, OptimiseOption
             if (!whole(1, 4096, "a number of worker processes", n))
                 return Parsed::Error;
             options.jobs = int(n);
+            options.jobsGiven = true;
         } else if (isForwardedOption(a, &takesValue)) {
             forwarded.push_back(a);
             if (takesValue && i + 1 < args.size())
@@ -392,10 +393,15 @@ struct Progress {
 
 class OptimiseRun {
 public:
-    OptimiseRun(const OptimiseOptions &options) : m_options(options) {}
+    // Under MPI, `mpi` is rank 0's session: genomes are scored over the ranks.
+    OptimiseRun(const OptimiseOptions &options, const MpiSession *mpi)
+        : m_options(options), m_mpi(mpi)
+    {
+    }
     int run();
 
 private:
+    int generations();
     bool prepare(std::string &error);
     bool scoreMany(const std::vector<std::vector<double>> &genomes, std::vector<double> &scores);
     double scoreOne(const std::vector<double> &genome);
@@ -403,6 +409,8 @@ private:
     bool finishGeneration(std::string &error);
 
     OptimiseOptions m_options;
+    const MpiSession *m_mpi;
+    MpiRounds m_rounds; // the ranks waiting between generations
     std::string m_dir;
     RunState m_state;
     std::optional<GenomeTemplate> m_template;
@@ -453,7 +461,8 @@ bool OptimiseRun::scoreMany(const std::vector<std::vector<double>> &genomes,
     work.onResult = [&](const ResultMessage &m) { results[size_t(m.index)] = m.result; };
     work.stop = &gOptimiseStop;
     std::string error;
-    const BatchOutcome outcome = runWorkerPool(work, m_options.jobs, error);
+    const BatchOutcome outcome = m_mpi ? runMpiCoordinator(*m_mpi, work, error, &m_rounds)
+                                       : runWorkerPool(work, m_options.jobs, error);
     m_evaluationSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (outcome == BatchOutcome::Failed)
@@ -693,6 +702,15 @@ bool OptimiseRun::finishGeneration(std::string &error)
 
 int OptimiseRun::run()
 {
+    const int status = generations();
+    // The other ranks finish with rank 0 (a stopped run ends them all instead, in the caller).
+    if (m_mpi && status < 128)
+        finishMpiRounds(*m_mpi, m_rounds);
+    return status;
+}
+
+int OptimiseRun::generations()
+{
     std::string error;
     if (!prepare(error)) {
         std::cerr << "gaitsym optimise: error: " << error << "\n";
@@ -805,10 +823,11 @@ std::string optimiseHelpText()
 {
     return R"(Usage: gaitsym optimise -c TEMPLATE.xml --genome START.txt --algorithm NAME --output-dir DIR [options]
        gaitsym optimise --resume DIR [--generations N] [--jobs N]
+       mpirun -np K gaitsym optimise ...   (genomes scored over the MPI ranks)
 Searches the genes of a genome template for the highest score with one of pagmo2's algorithms
 (docs/optimise.md). The start genome's values are the first individual and its low and high
 bounds bound the search. Each genome is scored as `gaitsym -m TEMPLATE -c GENOME` would score
-it, over worker processes, writing no dumps, score files or model-named outputs. The score is
+it, over worker processes (or MPI ranks), writing no dumps, score files or model-named outputs. The score is
 maximised (pagmo2 minimises, so it is given the score's negative).
 
 Options:
@@ -830,7 +849,8 @@ Options:
                             the run's own; any given must be the same)
   --population-size N       individuals a generation (default 32)
   --generations N           generations after the initial population (default 100)
-  -j, --jobs N              worker processes (default: the number of cores)
+  -j, --jobs N              worker processes (default: the number of cores); under mpirun
+                            each rank scores one genome at a time and --jobs is not used
   --seed N                  the seed of the algorithm and the initial population (default 1)
   --corrections LIST        corrections of GaitSym 2014's computations (as gaitsym --help)
   --allow-model-paths       accept a template that names files outside the working folder
@@ -863,13 +883,54 @@ int runOptimiseCommand(const std::vector<std::string> &arguments)
     case Parsed::Run:
         break;
     }
-    if (launchedByMpi()) {
-        std::cerr << "gaitsym optimise: error: this version does not run an optimisation over "
-                     "MPI ranks; run it on one machine (its worker processes use --jobs cores)\n";
+    if (!launchedByMpi()) {
+        OptimiseRun run(options, nullptr);
+        return run.run();
+    }
+
+    std::string error;
+    const std::optional<MpiSession> mpi = startMpi(error);
+    if (!mpi) {
+        std::cerr << "gaitsym optimise: error: started by an MPI launcher, but MPI cannot be "
+                     "used: "
+                  << error << "\n";
         return 1;
     }
-    OptimiseRun run(options);
-    return run.run();
+    int status = 0;
+    if (mpi->rank == 0) {
+        if (options.jobsGiven)
+            std::cerr << "gaitsym optimise: --jobs is not used under mpirun (each of the "
+                      << mpi->size << " ranks scores one genome at a time)\n";
+        OptimiseRun run(options, &*mpi);
+        status = run.run();
+        if (status >= 128)
+            mpi->api->abort(status); // stopped: the genomes other ranks are scoring are dropped
+    } else {
+        // The other ranks print nothing: rank 0 reports the inputs' problems once. A resumed
+        // run's template and corrections are in its checkpoint.
+        CommandLineOptions model = options.model;
+        RunState state;
+        std::string ignored;
+        if (!options.resumeDir.empty() &&
+            readCheckpoint(inDir(absolutePath(options.resumeDir), kCheckpointFile), state,
+                           ignored)) {
+            if (model.configFile.empty())
+                model.configFile = state.templatePath;
+            if (!model.corrections && state.corrections != "model")
+                model.corrections =
+                    parseCommandLine({"--corrections", state.corrections}).options.corrections;
+        }
+        DiagnosticList diagnostics;
+        const GenomeTemplate genomeTemplate =
+            GenomeTemplate::readFile(model.configFile, model.limits, diagnostics);
+        EvaluatorSettings settings;
+        settings.parseOptions = parseOptionsOf(model);
+        settings.allowModelPaths = model.allowModelPaths;
+        const Evaluator evaluator(genomeTemplate, settings);
+        status = runMpiWorker(*mpi, evaluator);
+    }
+    mpi->api->finalise();
+    return status;
 }
 
 } // namespace gaitsym

@@ -60,8 +60,8 @@ std::optional<MpiSession> startMpi(std::string &error)
     return session;
 }
 
-BatchOutcome runMpiCoordinator(const MpiSession &session, const BatchWork &work,
-                               std::string &error)
+BatchOutcome runMpiCoordinator(const MpiSession &session, const BatchWork &work, std::string &error,
+                               MpiRounds *rounds)
 {
     const GaitsymMpiApi &mpi = *session.api;
     std::deque<int> queue;
@@ -113,12 +113,30 @@ BatchOutcome runMpiCoordinator(const MpiSession &session, const BatchWork &work,
             const std::vector<char> task = encodeTask(index, work.genes[size_t(index)]);
             mpi.send(source, kTask, task.data(), int(task.size()));
             busy[source] = index;
+        } else if (rounds) {
+            rounds->waiting.push_back(source);
         } else {
             mpi.send(source, kFinish, nullptr, 0);
             ++finished;
         }
         return true;
     };
+    // The ranks left waiting by the last round get this round's first rows.
+    if (rounds) {
+        std::vector<int> stillWaiting;
+        for (int rank : rounds->waiting) {
+            if (queue.empty()) {
+                stillWaiting.push_back(rank);
+                continue;
+            }
+            const int index = queue.front();
+            queue.pop_front();
+            const std::vector<char> task = encodeTask(index, work.genes[size_t(index)]);
+            mpi.send(rank, kTask, task.data(), int(task.size()));
+            busy[rank] = index;
+        }
+        rounds->waiting = std::move(stillWaiting);
+    }
     auto serveAll = [&] {
         while (!failed && serveOne(false)) {
         }
@@ -140,8 +158,9 @@ BatchOutcome runMpiCoordinator(const MpiSession &session, const BatchWork &work,
             m.result = work.evaluator->evaluate(work.genes[size_t(index)], serveAll);
             work.onResult(m);
         }
-        // Then waits for the rows still out, and tells every rank to finish.
-        while (!failed && finished < session.size - 1) {
+        // Then waits for the rows still out, and tells every rank to finish (or, between
+        // rounds, to wait).
+        while (!failed && (rounds ? !busy.empty() : finished < session.size - 1)) {
             if (!serveOne(false)) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(2));
                 serveAll();
@@ -165,6 +184,23 @@ void releaseMpiWorkers(const MpiSession &session)
         std::vector<char> data(size_t(std::max(bytes, 0)));
         session.api->receive(source, tag, data.data(), bytes);
     }
+}
+
+void finishMpiRounds(const MpiSession &session, MpiRounds &rounds)
+{
+    for (int rank : rounds.waiting)
+        session.api->send(rank, kFinish, nullptr, 0);
+    // The others have not been heard from (none is busy between rounds): their first message,
+    // ready, is received and answered.
+    for (size_t rank = rounds.waiting.size() + 1; rank < size_t(session.size); ++rank) {
+        int source = 0, tag = 0, bytes = 0;
+        if (session.api->probe(1, &source, &tag, &bytes) != 1)
+            break;
+        std::vector<char> data(size_t(std::max(bytes, 0)));
+        session.api->receive(source, tag, data.data(), bytes);
+        session.api->send(source, kFinish, nullptr, 0);
+    }
+    rounds.waiting.clear();
 }
 
 int runMpiWorker(const MpiSession &session, const Evaluator &evaluator)

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace gaitsym {
 
@@ -26,9 +27,18 @@ struct MpiSession {
 // loaded or MPI does not start.
 std::optional<MpiSession> startMpi(std::string &error);
 
-// Rank 0: evaluates `work` over every rank, then tells the others to finish.
-BatchOutcome runMpiCoordinator(const MpiSession &session, const BatchWork &work,
-                               std::string &error);
+// The ranks that asked for work after a round of an optimisation ran out of it: they wait for
+// the next round (a generation) instead of being told to finish.
+struct MpiRounds {
+    std::vector<int> waiting;
+};
+
+// Rank 0: evaluates `work` over every rank, then tells the others to finish; with `rounds`, it
+// keeps them for the next call instead (finishMpiRounds ends them).
+BatchOutcome runMpiCoordinator(const MpiSession &session, const BatchWork &work, std::string &error,
+                               MpiRounds *rounds = nullptr);
+// Rank 0, after the last round (or before the first): tells every other rank to finish.
+void finishMpiRounds(const MpiSession &session, MpiRounds &rounds);
 // Rank 0, when it stops before any work (a refused resume, say): tells the others to finish.
 void releaseMpiWorkers(const MpiSession &session);
 // Ranks other than 0: evaluate rows until told to finish. Returns the process's exit status.

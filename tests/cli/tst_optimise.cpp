@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QStandardPaths>
 #include <QThread>
 
 #include <csignal>
@@ -106,6 +107,32 @@ QList<double> genomeValues(const QString &path)
     for (int i = 2; i < lines.size(); ++i)
         values << lines[i].split('\t').first().toDouble();
     return values;
+}
+
+// gaitsym under mpirun as CI runs it (as root: --allow-run-as-root; more ranks than cores:
+// --oversubscribe; no leak checks of OpenMPI's own allocations, as in tst_batch.cpp).
+Run runMpi(int ranks, const QStringList &arguments, const QString &dir)
+{
+    QProcess p;
+    p.setWorkingDirectory(dir);
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    if (environment.contains("ASAN_OPTIONS"))
+        environment.insert("ASAN_OPTIONS", environment.value("ASAN_OPTIONS") + ":detect_leaks=0");
+    p.setProcessEnvironment(environment);
+    p.start(QStandardPaths::findExecutable("mpirun"),
+            QStringList{"--allow-run-as-root", "--oversubscribe", "-np", QString::number(ranks),
+                        GAITSYM_BINARY} +
+                arguments);
+    Run r;
+    if (!p.waitForFinished(300000)) {
+        p.kill();
+        p.waitForFinished();
+        r.crashed = true;
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
 }
 
 } // namespace
@@ -238,6 +265,40 @@ private slots:
                      withoutTime(logRows(f.path("two/convergence.tsv"))));
             QCOMPARE(readFile(f.path("one/best.txt")), readFile(f.path("two/best.txt")));
             QCOMPARE(readFile(f.path("one/best.xml")), readFile(f.path("two/best.xml")));
+        }
+    }
+
+    void mpiRanksGiveTheSameRunAsWorkers()
+    {
+        QVERIFY2(!QStandardPaths::findExecutable("mpirun").isEmpty(),
+                 "mpirun is not installed (tools/install-deps.sh installs openmpi-bin)");
+        for (const QString &algorithm : {QString("de"), QString("pso")}) {
+            Folder f;
+            const Run workers = optimise(f, algorithm, "workers", 6, {"--jobs", "1"});
+            QVERIFY2(workers.exitCode == 0, qPrintable(workers.err));
+            const QList<QStringList> reference =
+                withoutTime(logRows(f.path("workers/convergence.tsv")));
+            QCOMPARE(reference.size(), 7);
+            const QStringList common{"optimise",  "-c",          "ball.xml", "--genome",
+                                     "start.txt", "--algorithm", algorithm};
+            for (int ranks : {1, 2, 3}) {
+                const QString out = QString("ranks%1").arg(ranks);
+                const Run r =
+                    runMpi(ranks, common + QStringList{"--output-dir", out, "--generations", "6"},
+                           f.dir.path());
+                QVERIFY2(!r.crashed && r.exitCode == 0, qPrintable(r.err));
+                QCOMPARE(withoutTime(logRows(f.path(out + "/convergence.tsv"))), reference);
+                QCOMPARE(readFile(f.path(out + "/best.txt")), readFile(f.path("workers/best.txt")));
+            }
+            // A run resumed under mpirun: the ranks take the template from the checkpoint.
+            const Run first =
+                runMpi(2, common + QStringList{"--output-dir", "split", "--generations", "2"},
+                       f.dir.path());
+            QVERIFY2(first.exitCode == 0, qPrintable(first.err));
+            const Run rest =
+                runMpi(2, {"optimise", "--resume", "split", "--generations", "6"}, f.dir.path());
+            QVERIFY2(rest.exitCode == 0, qPrintable(rest.err));
+            QCOMPARE(withoutTime(logRows(f.path("split/convergence.tsv"))), reference);
         }
     }
 
