@@ -316,6 +316,12 @@ private slots:
         QVERIFY2(whole.exitCode == 0, qPrintable(whole.err));
         const Run first = optimise(f, algorithm, "split", 5);
         QVERIFY2(first.exitCode == 0, qPrintable(first.err));
+        // A row written after the checkpoint (a run killed between the two) is dropped.
+        {
+            QFile log(f.path("split/convergence.tsv"));
+            QVERIFY(log.open(QIODevice::Append));
+            log.write("6\t999\t1\t1\t1\t0.5\n");
+        }
         const Run rest = runGaitsym({"optimise", "--resume", "split", "--generations", "12"},
                                     f.dir.path(), 600000);
         QVERIFY2(rest.exitCode == 0, qPrintable(rest.err));
