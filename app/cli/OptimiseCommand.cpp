@@ -416,6 +416,7 @@ private:
     std::optional<GenomeTemplate> m_template;
     std::optional<Genome> m_genome;
     std::optional<Evaluator> m_evaluator;
+    std::optional<WorkerProcesses> m_workers; // kept from one generation to the next
     std::unique_ptr<Optimiser> m_optimiser;
     std::string m_evaluationError;
     std::string m_firstFailure;
@@ -461,8 +462,8 @@ bool OptimiseRun::scoreMany(const std::vector<std::vector<double>> &genomes,
     work.onResult = [&](const ResultMessage &m) { results[size_t(m.index)] = m.result; };
     work.stop = &gOptimiseStop;
     std::string error;
-    const BatchOutcome outcome = m_mpi ? runMpiCoordinator(*m_mpi, work, error, &m_rounds)
-                                       : runWorkerPool(work, m_options.jobs, error);
+    const BatchOutcome outcome =
+        m_mpi ? runMpiCoordinator(*m_mpi, work, error, &m_rounds) : m_workers->run(work, error);
     m_evaluationSeconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (outcome == BatchOutcome::Failed)
@@ -587,6 +588,8 @@ bool OptimiseRun::prepare(std::string &error)
     settings.parseOptions = parseOptionsOf(o);
     settings.allowModelPaths = o.allowModelPaths;
     m_evaluator.emplace(*m_template, settings);
+    if (!m_mpi)
+        m_workers.emplace(*m_evaluator, m_options.jobs);
 
     // The template's diagnostics, once, from the start genome's build.
     std::string suppressed;

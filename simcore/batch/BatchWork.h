@@ -7,6 +7,7 @@
 
 #include <csignal>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,31 @@ struct BatchWork {
 
 enum class BatchOutcome { Finished, Stopped, Failed };
 
-// Evaluates the rows in `jobs` worker processes, forked once and each given a new row as soon as
-// it sends the result of its last (so a slow row holds up only its own worker). A worker that
-// dies (a crash in a row) fails that row with end reason worker_failed and is replaced.
+// Worker processes that evaluate with `evaluator` (forked from this process when first needed,
+// at most `jobs`), kept from one run to the next: an optimisation's generations use the same
+// workers. Each is given a new row, with its genes, as soon as it sends the result of its last
+// (so a slow row holds up only its own worker). A worker that dies (a crash in a row) fails that
+// row with end reason worker_failed and is replaced. A stopped run ends the workers; the next
+// run starts new ones.
+class WorkerProcesses {
+public:
+    WorkerProcesses(const Evaluator &evaluator, int jobs);
+    ~WorkerProcesses();
+    WorkerProcesses(const WorkerProcesses &) = delete;
+    WorkerProcesses &operator=(const WorkerProcesses &) = delete;
+
+    // Evaluates work.genes (work.evaluator is not used: the workers were forked with theirs).
+    BatchOutcome run(const BatchWork &work, std::string &error);
+
+private:
+    void stopAll();
+    struct Workers;
+    const Evaluator &m_evaluator;
+    int m_jobs;
+    std::unique_ptr<Workers> m_workers;
+};
+
+// Evaluates the rows of one batch in `jobs` worker processes (a WorkerProcesses of its own).
 BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error);
 
 } // namespace gaitsym

@@ -1,6 +1,6 @@
 // WorkerPool: the batch's worker processes on one machine. Each worker is this process forked
 // once, after the template was read, talking to the coordinator over a socket pair: the
-// coordinator sends a row's index, the worker answers with its encoded result. ODE cannot
+// coordinator sends a row's index and genes, the worker answers with its encoded result. ODE cannot
 // simulate in two threads of one process here (Debian's ODE has no multi-threaded collision
 // support, and its random seed is global), so parallel work is separate processes.
 #include "BatchWork.h"
@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <deque>
+#include <memory>
 
 #include <poll.h>
 #include <signal.h>
@@ -22,6 +23,7 @@ namespace gaitsym {
 namespace {
 
 constexpr std::uint32_t kQuit = 0xffffffffu;
+constexpr std::uint32_t kMaxGenes = 1u << 26;
 
 bool writeAll(int fd, const void *data, size_t size)
 {
@@ -53,8 +55,9 @@ bool readAll(int fd, void *data, size_t size)
     return true;
 }
 
-// The worker's side: evaluate what arrives until told to stop or the coordinator is gone.
-[[noreturn]] void workerMain(const BatchWork &work, int fd)
+// The worker's side: evaluate what arrives (a row's index and its genes) until told to stop or
+// the coordinator is gone.
+[[noreturn]] void workerMain(const Evaluator &evaluator, int fd)
 {
     // The coordinator decides when a batch stops; a worker dies with it.
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -62,14 +65,18 @@ bool readAll(int fd, void *data, size_t size)
     ::signal(SIGTERM, SIG_IGN);
     if (::getppid() == 1)
         ::_exit(0);
+    std::vector<double> genes;
     for (;;) {
-        std::uint32_t index = 0;
-        if (!readAll(fd, &index, sizeof index) || index == kQuit ||
-            index >= work.genes.size())
+        std::uint32_t header[2] = {0, 0}; // index, gene count
+        if (!readAll(fd, &header[0], sizeof header[0]) || header[0] == kQuit ||
+            !readAll(fd, &header[1], sizeof header[1]) || header[1] > kMaxGenes)
+            ::_exit(0);
+        genes.resize(header[1]);
+        if (!readAll(fd, genes.data(), genes.size() * sizeof(double)))
             ::_exit(0);
         ResultMessage m;
-        m.index = std::int32_t(index);
-        m.result = work.evaluator->evaluate(work.genes[index]);
+        m.index = std::int32_t(header[0]);
+        m.result = evaluator.evaluate(genes);
         const std::vector<char> bytes = encodeResult(m);
         const std::uint32_t size = std::uint32_t(bytes.size());
         if (!writeAll(fd, &size, sizeof size) || !writeAll(fd, bytes.data(), bytes.size()))
@@ -83,7 +90,7 @@ struct Worker {
     int row = -1; // the index it is evaluating, or -1
 };
 
-bool startWorker(const BatchWork &work, Worker &worker, const std::vector<Worker> &others,
+bool startWorker(const Evaluator &evaluator, Worker &worker, const std::vector<Worker> &others,
                  std::string &error)
 {
     int fds[2];
@@ -104,7 +111,7 @@ bool startWorker(const BatchWork &work, Worker &worker, const std::vector<Worker
         for (const Worker &w : others)
             if (w.fd >= 0)
                 ::close(w.fd);
-        workerMain(work, fds[1]);
+        workerMain(evaluator, fds[1]);
     }
     ::close(fds[1]);
     worker = {pid, fds[0], -1};
@@ -126,52 +133,77 @@ std::string endOf(pid_t pid)
 
 } // namespace
 
-BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error)
+struct WorkerProcesses::Workers {
+    std::vector<Worker> list;
+};
+
+WorkerProcesses::WorkerProcesses(const Evaluator &evaluator, int jobs)
+    : m_evaluator(evaluator), m_jobs(std::max(1, jobs)), m_workers(std::make_unique<Workers>())
+{
+    // A worker that has gone reads nothing more; the coordinator must not die of SIGPIPE.
+    ::signal(SIGPIPE, SIG_IGN);
+}
+
+WorkerProcesses::~WorkerProcesses()
+{
+    for (Worker &w : m_workers->list) {
+        if (w.fd >= 0) {
+            const std::uint32_t quit = kQuit;
+            writeAll(w.fd, &quit, sizeof quit);
+            ::close(w.fd);
+        }
+        if (w.pid > 0)
+            ::waitpid(w.pid, nullptr, 0);
+    }
+}
+
+void WorkerProcesses::stopAll()
+{
+    for (Worker &w : m_workers->list) {
+        if (w.pid > 0) {
+            ::kill(w.pid, SIGKILL);
+            ::waitpid(w.pid, nullptr, 0);
+        }
+        if (w.fd >= 0)
+            ::close(w.fd);
+        w = {};
+    }
+    m_workers->list.clear();
+}
+
+BatchOutcome WorkerProcesses::run(const BatchWork &work, std::string &error)
 {
     std::deque<int> queue;
     for (int i = 0; i < int(work.genes.size()); ++i)
         queue.push_back(i);
     if (queue.empty())
         return BatchOutcome::Finished;
-    jobs = std::max(1, std::min(jobs, int(queue.size())));
-
-    // A worker that has gone writes nothing more; the coordinator must not die of SIGPIPE.
-    ::signal(SIGPIPE, SIG_IGN);
-    std::vector<Worker> workers(static_cast<size_t>(jobs));
-    auto stopAll = [&] {
-        for (Worker &w : workers) {
-            if (w.pid > 0) {
-                ::kill(w.pid, SIGKILL);
-                ::waitpid(w.pid, nullptr, 0);
-            }
-            if (w.fd >= 0)
-                ::close(w.fd);
-            w = {};
-        }
-    };
-    auto giveWork = [&](Worker &w) {
-        if (queue.empty()) {
-            const std::uint32_t quit = kQuit;
-            writeAll(w.fd, &quit, sizeof quit);
-            ::close(w.fd);
-            ::waitpid(w.pid, nullptr, 0);
-            w = {};
-            return;
-        }
-        const int index = queue.front();
-        queue.pop_front();
-        const std::uint32_t message = std::uint32_t(index);
-        w.row = index;
-        // A failed write shows as the worker's end when its answer is read.
-        writeAll(w.fd, &message, sizeof message);
-    };
-    for (Worker &w : workers) {
-        if (!startWorker(work, w, workers, error)) {
+    std::vector<Worker> &workers = m_workers->list;
+    // The workers are started when first needed, no more than there are rows.
+    while (int(workers.size()) < std::min(m_jobs, int(queue.size()))) {
+        workers.emplace_back();
+        if (!startWorker(m_evaluator, workers.back(), workers, error)) {
+            workers.pop_back();
             stopAll();
             return BatchOutcome::Failed;
         }
-        giveWork(w);
     }
+    // Sends a worker its next row; a worker with none left waits for the next run.
+    auto giveWork = [&](Worker &w) {
+        w.row = -1;
+        if (queue.empty())
+            return;
+        const int index = queue.front();
+        queue.pop_front();
+        const std::vector<double> &genes = work.genes[size_t(index)];
+        const std::uint32_t header[2] = {std::uint32_t(index), std::uint32_t(genes.size())};
+        w.row = index;
+        // A failed write shows as the worker's end when its answer is read.
+        if (writeAll(w.fd, header, sizeof header))
+            writeAll(w.fd, genes.data(), genes.size() * sizeof(double));
+    };
+    for (Worker &w : workers)
+        giveWork(w);
 
     auto lastTick = std::chrono::steady_clock::now();
     for (;;) {
@@ -182,7 +214,7 @@ BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error)
         std::vector<pollfd> fds;
         std::vector<Worker *> polled;
         for (Worker &w : workers)
-            if (w.fd >= 0) {
+            if (w.fd >= 0 && w.row >= 0) {
                 fds.push_back({w.fd, POLLIN, 0});
                 polled.push_back(&w);
             }
@@ -222,16 +254,13 @@ BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error)
                 w = {};
                 if (failed.index >= 0)
                     work.onResult(failed);
-                if (!queue.empty()) {
-                    if (!startWorker(work, w, workers, error)) {
-                        stopAll();
-                        return BatchOutcome::Failed;
-                    }
-                    giveWork(w);
+                if (!startWorker(m_evaluator, w, workers, error)) {
+                    stopAll();
+                    return BatchOutcome::Failed;
                 }
+                giveWork(w);
                 continue;
             }
-            w.row = -1;
             work.onResult(*message);
             giveWork(w);
         }
@@ -241,6 +270,12 @@ BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error)
             work.tick();
         }
     }
+}
+
+BatchOutcome runWorkerPool(const BatchWork &work, int jobs, std::string &error)
+{
+    WorkerProcesses workers(*work.evaluator, jobs);
+    return workers.run(work, error);
 }
 
 } // namespace gaitsym

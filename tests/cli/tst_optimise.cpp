@@ -346,7 +346,7 @@ private slots:
     {
         QFETCH(int, signal);
         Folder f;
-        const int generations = 60;
+        const int generations = 150;
         const Run whole = optimise(f, "de", "whole", generations, {"--jobs", "2"});
         QVERIFY2(whole.exitCode == 0, qPrintable(whole.err));
 
