@@ -256,7 +256,7 @@ private slots:
 
     void resultsDoNotDependOnTheWorkerCount()
     {
-        for (const QString &algorithm : {QString("de"), QString("pso")}) {
+        for (const char *algorithm : {"cmaes", "de", "sga", "pso"}) {
             Folder f;
             const Run one = optimise(f, algorithm, "one", 6, {"--jobs", "1"});
             const Run two = optimise(f, algorithm, "two", 6, {"--jobs", "2"});

@@ -67,6 +67,28 @@ private slots:
         QVERIFY(has(d, "GaitSym 2014's gaitsym -m read four numbers a gene"));
     }
 
+    void writtenGenomesReadBackBitForBit()
+    {
+        // An optimiser's genome: new values with the start file's type, bounds, deviations and
+        // (type -2) circular flags, read back as the same doubles.
+        for (const char *start :
+             {"-1\n2\n1 0 5 0.5\n1 -1 1 0.25\n", "-2\n2\n1 0 5 0.5 1\n1 -1 1 0.25 0\n"}) {
+            DiagnosticList d;
+            const auto like = readGenomeText(start, "start.txt", d);
+            QVERIFY(like);
+            const std::vector<double> values = {1.0 / 3, -0.1 - 1e-17};
+            const std::string text = genomeFileText(*like, values);
+            const auto back = readGenomeText(text, "best.txt", d);
+            QVERIFY2(back, text.c_str());
+            QCOMPARE(back->type, like->type);
+            QCOMPARE(back->values, values);
+            QCOMPARE(back->lowBounds, like->lowBounds);
+            QCOMPARE(back->highBounds, like->highBounds);
+            QCOMPARE(back->standardDeviations, like->standardDeviations);
+            QCOMPARE(back->circular, like->circular);
+        }
+    }
+
     void zeroGenesIsAGenome()
     {
         DiagnosticList d;
