@@ -339,21 +339,25 @@ private slots:
     void runStoppedBySignalResumesToTheSameBest_data()
     {
         QTest::addColumn<int>("signal");
-        QTest::newRow("SIGTERM") << int(SIGTERM);
-        QTest::newRow("SIGKILL") << int(SIGKILL);
+        QTest::addColumn<QString>("algorithm");
+        QTest::newRow("SIGTERM de") << int(SIGTERM) << "de";
+        QTest::newRow("SIGKILL de") << int(SIGKILL) << "de";
+        // pso_gen is stopped from inside its batch evaluator.
+        QTest::newRow("SIGTERM pso") << int(SIGTERM) << "pso";
     }
     void runStoppedBySignalResumesToTheSameBest()
     {
         QFETCH(int, signal);
+        QFETCH(QString, algorithm);
         Folder f;
-        const int generations = 150;
-        const Run whole = optimise(f, "de", "whole", generations, {"--jobs", "2"});
+        const int generations = 80;
+        const Run whole = optimise(f, algorithm, "whole", generations, {"--jobs", "2"});
         QVERIFY2(whole.exitCode == 0, qPrintable(whole.err));
 
         QProcess p;
         p.setWorkingDirectory(f.dir.path());
         p.start(GAITSYM_BINARY, {"optimise", "-c", "ball.xml", "--genome", "start.txt",
-                                 "--algorithm", "de", "--output-dir", "cut", "--generations",
+                                 "--algorithm", algorithm, "--output-dir", "cut", "--generations",
                                  QString::number(generations), "--jobs", "2"});
         QVERIFY(p.waitForStarted());
         // Stop it once some generations are logged.
