@@ -5,7 +5,8 @@ add_library(gaitsym_cli_options STATIC CommandLine.cpp)
 target_link_libraries(gaitsym_cli_options PUBLIC simcore)
 target_include_directories(gaitsym_cli_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(gaitsym main.cpp BatchCommand.cpp OptimiseCommand.cpp FrameOutput.cpp)
+add_executable(gaitsym main.cpp BatchCommand.cpp OptimiseCommand.cpp OptimiseFolder.cpp
+    FrameOutput.cpp)
 target_link_libraries(gaitsym PRIVATE gaitsym_cli_options simcore_batch simcore)
 # FrameClock.h only (header-only); the renderer itself is in the module.
 target_include_directories(gaitsym PRIVATE ${PROJECT_SOURCE_DIR}/renderer)

@@ -6,6 +6,7 @@
 
 #include "BatchCommand.h"
 #include "CommandLine.h"
+#include "OptimiseFolder.h"
 
 #include "batch/BatchWork.h"
 #include "batch/GenomeFile.h"
@@ -18,7 +19,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
+#include <QStringList>
 
 #include <chrono>
 #include <cmath>
@@ -26,7 +27,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <map>
 #include <optional>
 
 namespace gaitsym {
@@ -38,11 +38,6 @@ extern "C" void onOptimiseSignal(int signal)
 {
     gOptimiseStop = signal;
 }
-
-constexpr const char *kConvergenceFile = "convergence.tsv";
-constexpr const char *kCheckpointFile = "checkpoint.bin";
-constexpr const char *kConvergenceHeader = "generation\tevaluations\tbest\tmean\tworst\telapsed_s";
-constexpr const char *kCheckpointMagic = "gaitsym optimise checkpoint 1";
 
 struct OptimiseOptions {
     CommandLineOptions model; // -c, --corrections, --allow-model-paths, limits, -g, -N
@@ -194,181 +189,6 @@ Parsed parseOptimiseOptions(const std::vector<std::string> &args, OptimiseOption
     if (options.jobs == 0)
         options.jobs = availableCores();
     return Parsed::Run;
-}
-
-std::string absolutePath(const std::string &path)
-{
-    return QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
-}
-
-std::string inDir(const std::string &dir, const std::string &name)
-{
-    return QDir(QString::fromStdString(dir)).filePath(QString::fromStdString(name)).toStdString();
-}
-
-// %a: a double written so that it is read back exactly.
-std::string hexDouble(double v)
-{
-    char text[40];
-    std::snprintf(text, sizeof text, "%a", v);
-    return text;
-}
-
-std::string g17(double v)
-{
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
-}
-
-std::string optionsText(const std::vector<std::pair<std::string, std::string>> &options)
-{
-    std::string text;
-    for (const auto &[key, value] : options)
-        text += (text.empty() ? "" : " ") + key + "=" + value;
-    return text.empty() ? "none" : text;
-}
-
-// Writes a file whole: a temporary file renamed into place.
-bool writeAtomically(const std::string &path, const std::string &bytes, std::string &error)
-{
-    QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size()) || !file.commit()) {
-        error = "cannot write " + path + ": " + file.errorString().toStdString();
-        return false;
-    }
-    return true;
-}
-
-// What the checkpoint holds besides pagmo2's state: the run's inputs, to refuse a resume with
-// others, and where it had got to.
-struct RunState {
-    std::string templatePath, templateSha, genomePath, genomeSha, algorithm, options, corrections;
-    unsigned seed = 1;
-    int populationSize = 0;
-    int generation = -1; // the last finished generation
-    long long evaluations = 0, failed = 0, misses = 0;
-    double elapsed = 0;
-    double bestScore = kFailedScore;
-    std::vector<double> bestGenome;
-    std::string pagmoState;
-};
-
-std::string checkpointBytes(const RunState &s)
-{
-    std::string genome;
-    for (double g : s.bestGenome)
-        genome += (genome.empty() ? "" : " ") + hexDouble(g);
-    std::string text = std::string(kCheckpointMagic) + "\n";
-    auto line = [&](const char *key, const std::string &value) {
-        text += std::string(key) + "\t" + value + "\n";
-    };
-    line("template", s.templatePath);
-    line("template_sha256", s.templateSha);
-    line("genome", s.genomePath);
-    line("genome_sha256", s.genomeSha);
-    line("algorithm", s.algorithm);
-    line("algorithm_options", s.options);
-    line("corrections", s.corrections);
-    line("seed", std::to_string(s.seed));
-    line("population_size", std::to_string(s.populationSize));
-    line("generation", std::to_string(s.generation));
-    line("evaluations", std::to_string(s.evaluations));
-    line("failed", std::to_string(s.failed));
-    line("in_process", std::to_string(s.misses));
-    line("elapsed_s", hexDouble(s.elapsed));
-    line("best_score", hexDouble(s.bestScore));
-    line("best_genome", genome);
-    line("pagmo_bytes", std::to_string(s.pagmoState.size()));
-    return text + s.pagmoState;
-}
-
-bool readCheckpoint(const std::string &path, RunState &s, std::string &error)
-{
-    QFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = "cannot read " + path +
-                " (a run's folder holds its checkpoint there): " + file.errorString().toStdString();
-        return false;
-    }
-    const QByteArray bytes = file.readAll();
-    std::map<std::string, std::string> values;
-    qsizetype at = 0;
-    bool first = true;
-    while (at < bytes.size()) {
-        const qsizetype end = bytes.indexOf('\n', at);
-        if (end < 0)
-            break;
-        const std::string line = bytes.mid(at, end - at).toStdString();
-        at = end + 1;
-        if (first) {
-            if (line != kCheckpointMagic) {
-                error = path +
-                        " is not a checkpoint of gaitsym optimise (expected its first "
-                        "line to be \"" +
-                        kCheckpointMagic + "\")";
-                return false;
-            }
-            first = false;
-            continue;
-        }
-        const size_t tab = line.find('\t');
-        if (tab == std::string::npos)
-            break;
-        values[line.substr(0, tab)] = line.substr(tab + 1);
-        if (line.substr(0, tab) == "pagmo_bytes")
-            break;
-    }
-    for (const char *key : {"template", "template_sha256", "genome", "genome_sha256", "algorithm",
-                            "algorithm_options", "corrections", "seed", "population_size",
-                            "generation", "evaluations", "failed", "in_process", "elapsed_s",
-                            "best_score", "best_genome", "pagmo_bytes"})
-        if (!values.count(key)) {
-            error = path + " is incomplete: expected a line " + key;
-            return false;
-        }
-    s.templatePath = values["template"];
-    s.templateSha = values["template_sha256"];
-    s.genomePath = values["genome"];
-    s.genomeSha = values["genome_sha256"];
-    s.algorithm = values["algorithm"];
-    s.options = values["algorithm_options"];
-    s.corrections = values["corrections"];
-    s.seed = unsigned(std::strtoul(values["seed"].c_str(), nullptr, 10));
-    s.populationSize = std::atoi(values["population_size"].c_str());
-    s.generation = std::atoi(values["generation"].c_str());
-    s.evaluations = std::atoll(values["evaluations"].c_str());
-    s.failed = std::atoll(values["failed"].c_str());
-    s.misses = std::atoll(values["in_process"].c_str());
-    s.elapsed = std::strtod(values["elapsed_s"].c_str(), nullptr);
-    s.bestScore = std::strtod(values["best_score"].c_str(), nullptr);
-    s.bestGenome.clear();
-    const QStringList genes =
-        QString::fromStdString(values["best_genome"]).split(' ', Qt::SkipEmptyParts);
-    for (const QString &g : genes)
-        s.bestGenome.push_back(std::strtod(g.toLatin1().constData(), nullptr));
-    const long long size = std::atoll(values["pagmo_bytes"].c_str());
-    if (size < 0 || at + size != bytes.size()) {
-        error = path + " is cut short or damaged (its optimiser state is not " +
-                std::to_string(size) + " bytes)";
-        return false;
-    }
-    s.pagmoState = bytes.mid(at).toStdString();
-    return true;
-}
-
-// The convergence log's comment lines and header.
-std::string convergenceHead(const RunState &s)
-{
-    return "# gaitsym optimise\n# template: " + s.templatePath + "\n# genome: " + s.genomePath +
-           "\n# algorithm: " + s.algorithm + "\n# algorithm options: " + s.options +
-           "\n# seed: " + std::to_string(s.seed) +
-           "\n# population size: " + std::to_string(s.populationSize) +
-           "\n# corrections: " + s.corrections +
-           "\n# score: maximised (pagmo minimises its negative)"
-           "\n# failed evaluations score " +
-           g17(kFailedScore) + " (the worst finite double)\n" + kConvergenceHeader + "\n";
 }
 
 // The mean of scores that may include kFailedScore, without overflowing.
@@ -632,18 +452,7 @@ bool OptimiseRun::prepare(std::string &error)
         if (!m_optimiser->restore(m_state.pagmoState, error))
             return false;
         // The log keeps the rows up to the checkpoint's generation.
-        QFile log(QString::fromStdString(inDir(m_dir, kConvergenceFile)));
-        std::string kept = convergenceHead(m_state);
-        if (log.open(QIODevice::ReadOnly)) {
-            for (const QByteArray &line : log.readAll().split('\n')) {
-                if (line.isEmpty() || line.startsWith('#') || line.startsWith("generation"))
-                    continue;
-                bool ok = false;
-                const int generation = line.left(line.indexOf('\t')).toInt(&ok);
-                if (ok && generation <= m_state.generation && line.count('\t') == 5)
-                    kept += line.toStdString() + "\n";
-            }
-        }
+        const std::string kept = convergenceUpTo(inDir(m_dir, kConvergenceFile), m_state);
         if (!writeAtomically(inDir(m_dir, kConvergenceFile), kept, error))
             return false;
     } else {
@@ -824,14 +633,15 @@ int OptimiseRun::generations()
 
 std::string optimiseHelpText()
 {
-    return R"(Usage: gaitsym optimise -c TEMPLATE.xml --genome START.txt --algorithm NAME --output-dir DIR [options]
+    return R"(Usage: gaitsym optimise -c TEMPLATE.xml --genome START.txt --algorithm NAME
+                        --output-dir DIR [options]
        gaitsym optimise --resume DIR [--generations N] [--jobs N]
        mpirun -np K gaitsym optimise ...   (genomes scored over the MPI ranks)
 Searches the genes of a genome template for the highest score with one of pagmo2's algorithms
 (docs/optimise.md). The start genome's values are the first individual and its low and high
 bounds bound the search. Each genome is scored as `gaitsym -m TEMPLATE -c GENOME` would score
-it, over worker processes (or MPI ranks), writing no dumps, score files or model-named outputs. The score is
-maximised (pagmo2 minimises, so it is given the score's negative).
+it, over worker processes (or MPI ranks), writing no dumps, score files or model-named
+outputs. The score is maximised (pagmo2 minimises, so it is given the score's negative).
 
 Options:
   -c, --config FILE         the genome template ([[expressions]] of g(i) filled in)
