@@ -224,7 +224,8 @@ public:
         const auto &specs = kOptions.at(algorithm);
         for (const auto &s : specs)
             m_values[s.name] = s.defaultValue;
-        for (const auto &[key, value] : given) {
+        for (const auto &option : given) {
+            const std::string &key = option.first, &value = option.second;
             const auto spec = std::find_if(specs.begin(), specs.end(),
                                            [&](const OptionSpec &s) { return key == s.name; });
             if (spec == specs.end()) {
