@@ -350,7 +350,8 @@ private slots:
         QFETCH(int, signal);
         QFETCH(QString, algorithm);
         Folder f;
-        const int generations = 80;
+        // The sanitizer build is some thirty times slower: fewer generations stop as far in.
+        const int generations = GAITSYM_SANITIZED ? 30 : 80;
         const Run whole = optimise(f, algorithm, "whole", generations, {"--jobs", "2"});
         QVERIFY2(whole.exitCode == 0, qPrintable(whole.err));
 
