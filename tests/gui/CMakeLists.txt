@@ -15,8 +15,9 @@ if(TARGET gaitsym_gui_lib)
         GAITSYM_SHARED_DIR="${GAITSYM_SHARED_DIR}"
         GAITSYM_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests"
         GAITSYM_GUI_EXECUTABLE="$<TARGET_FILE:gaitsym-gui>"
+        GAITSYM_BINARY="$<TARGET_FILE:gaitsym>"
         GAITSYM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
-    add_dependencies(tst_gui gaitsym-gui)
+    add_dependencies(tst_gui gaitsym-gui gaitsym)
     add_test(NAME gui COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1200x24" $<TARGET_FILE:tst_gui>)
     set_tests_properties(gui PROPERTIES LABELS "gui" ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()

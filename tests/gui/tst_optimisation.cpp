@@ -9,9 +9,10 @@
 #include "OptimisationDock.h"
 
 #include <QLabel>
-#include <QMimeData>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QMimeData>
+#include <QProcess>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -72,6 +73,24 @@ QList<double> ys(const QLineSeries *series)
         values.append(p.y());
     return values;
 }
+
+// A ball launched with the velocity (g(0), 0, g(1)) and a target where (2, 0, 3) m/s puts it at
+// t = 0.5 s (KinematicMatch: minus the distance), 501 steps an evaluation.
+const char *kBallTemplate = R"(<?xml version="1.0"?>
+<GAITSYMODE>
+<IOCONTROL OldStyleInputs="false"/>
+<GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-3" ERP="0.2" CFM="1e-10"
+ ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false" BMR="0"
+ TimeLimit="0.5005" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
+ DistanceTravelledBodyID="Ball" FitnessType="KinematicMatch"/>
+<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
+ LinearVelocity="[[g(0)]] 0 [[g(1)]]" AngularVelocity="0 0 0"/>
+<GEOM ID="BallShape" Type="Sphere" BodyID="Ball" Position="Ball 0 0 0" Quaternion="Ball 1 0 0 0"
+ Radius="0.1"/>
+<DATATARGET ID="Where" Type="Vector" TargetID="Ball" Intercept="0" Slope="1" TargetTimes="0.5"
+ TargetValues="1 0 1.2712975"/>
+</GAITSYMODE>
+)";
 
 } // namespace
 
@@ -247,6 +266,45 @@ private slots:
         QCOMPARE(loadsEnded(w), loads);
         QVERIFY2(w.statusBar()->currentMessage().contains("generation-0000.xml is missing"),
                  qPrintable(w.statusBar()->currentMessage()));
+    }
+
+    // A real run of gaitsym optimise, opened while it is there to be read: the plot has every
+    // generation's row, and the overall best model loads and scores, run in the window, what
+    // the log says, bit for bit.
+    void aRealOptimisationIsShownAndItsBestRuns()
+    {
+        MainWindow &w = *m_window;
+        if (w.document()->isModified())
+            answerQuestion(QMessageBox::Discard);
+        QTemporaryDir dir;
+        QVERIFY(writeFile(dir.filePath("ball.xml"), kBallTemplate));
+        QVERIFY(writeFile(dir.filePath("start.txt"), "-1\n2\n1 0 5 0.5\n1 0 5 0.5\n"));
+        QProcess p;
+        p.setWorkingDirectory(dir.path());
+        p.start(GAITSYM_BINARY, {"optimise", "-c", "ball.xml", "--genome", "start.txt",
+                                 "--algorithm", "de", "--population-size", "8", "--generations",
+                                 "3", "--jobs", "1", "--output-dir", "run"});
+        QVERIFY(p.waitForFinished(120000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+
+        QVERIFY(openFolderThroughMenu(w, dir.filePath("run")));
+        OptimisationDock *d = dock();
+        const ConvergenceLog &log = d->log();
+        QVERIFY2(log.error.isEmpty(), qPrintable(log.error));
+        QCOMPARE(log.algorithm, QString("de"));
+        QCOMPARE(log.rows.size(), 4); // generations 0 to 3
+        QCOMPARE(log.rows.last().evaluations, 32);
+        QCOMPARE(d->bestSeries()->count(), 4);
+        QCOMPARE(d->bestSeries()->points().last().y(), log.rows.last().best);
+        QVERIFY(log.rows.last().best >= log.rows.first().best);
+
+        QVERIFY(triggerAndWaitForLoad(w, "Load Overall Best Model"));
+        QCOMPARE(w.document()->path(),
+                 QFileInfo(generationModelFile(dir.filePath("run"), 3)).absoluteFilePath());
+        QVERIFY(trigger(w, "Run"));
+        QVERIFY(QTest::qWaitFor([&] { return w.lastStatus().ended; }, 30000));
+        QCOMPARE(w.lastStatus().steps, 501);
+        QCOMPARE(w.lastStatus().fitness, log.rows.last().best);
     }
 };
 
