@@ -134,8 +134,8 @@ int main(int argc, char **argv)
     }
 
     std::vector<Case> cases = {
-        {"hopper", "hopper.txt", 1, 8, 3, {}, {}, {}},
-        {"hopper", "hopper.txt", 2, 8, 3, {}, {}, {}},
+        {"hopper", "hopper.txt", 1, 32, 2, {}, {}, {}},
+        {"hopper", "hopper.txt", 2, 32, 2, {}, {}, {}},
         {"ball", "ball.txt", 1, 32, 60, {}, {}, {}},
         {"ball", "ball.txt", 2, 32, 60, {}, {}, {}},
     };
@@ -168,11 +168,12 @@ int main(int argc, char **argv)
 
     std::string text;
     char line[320];
-    std::snprintf(line, sizeof line,
-                  "# %s; gaitsym optimise --algorithm de: the hopper (3 s, 30000 steps, population "
-                  "8, 3 generations) and a ball (501 steps, population 32, 60 generations), "
-                  "median of %d rounds; %s\n",
-                  label.c_str(), rounds, QSysInfo::prettyProductName().toUtf8().constData());
+    std::snprintf(
+        line, sizeof line,
+        "# %s; gaitsym optimise --algorithm de: the hopper (3 s, 30000 steps, population "
+        "32 (the default), 2 generations) and a ball (501 steps, population 32, 60 generations), "
+        "median of %d rounds; %s\n",
+        label.c_str(), rounds, QSysInfo::prettyProductName().toUtf8().constData());
     text += line;
     text += "model,jobs,evaluations_per_second,ratio_to_one_job,own_work_ms_per_generation,"
             "own_work_share\n";
