@@ -35,6 +35,29 @@ file(RELATIVE_PATH GAITSYM_MODULE_DIR "${CMAKE_INSTALL_FULL_BINDIR}"
 get_filename_component(GAITSYM_BUILD_MODULE_DIR "${CMAKE_BINARY_DIR}/app/cli/${GAITSYM_MODULE_DIR}"
                        ABSOLUTE)
 
+# The program's data (the example models and their meshes): ${CMAKE_INSTALL_DATADIR}/gaitsym,
+# found the same way relative to the executable. The build tree's programs (app/cli, app/gui)
+# find the source's resources/examples through a link at that relative place.
+set(GAITSYM_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/gaitsym")
+file(RELATIVE_PATH GAITSYM_DATA_DIR "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_DATADIR}/gaitsym")
+get_filename_component(GAITSYM_BUILD_DATA_DIR "${CMAKE_BINARY_DIR}/app/cli/${GAITSYM_DATA_DIR}"
+                       ABSOLUTE)
+file(MAKE_DIRECTORY "${GAITSYM_BUILD_DATA_DIR}")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/resources/examples" "${GAITSYM_BUILD_DATA_DIR}/examples"
+     SYMBOLIC)
+
+# The desktop's name for the application (the .desktop file, the AppStream component, the icon),
+# and the icon's sizes: PNGs in packaging/icons/hicolor/<size>x<size>/apps/, made from the SVG
+# beside them by tools/make-icons.sh.
+set(GAITSYM_DESKTOP_ID "org.gaitsym.GaitSym")
+set(GAITSYM_ICON_SIZES 16 22 24 32 48 64 128 256 512)
+set(GAITSYM_WINDOW_ICON_FILES)
+foreach(size IN ITEMS 16 24 32 48 64 128 256)
+    list(APPEND GAITSYM_WINDOW_ICON_FILES
+         "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/${size}x${size}/apps/${GAITSYM_DESKTOP_ID}.png")
+endforeach()
+
 add_subdirectory(simcore)
 add_subdirectory(renderer)
 add_subdirectory(app/cli)
@@ -47,6 +70,13 @@ endif()
 
 if(GAITSYM_BUILD_TESTS)
     enable_testing()
+endif()
+
+# Installing and packaging: licence, examples, documentation, desktop integration, man pages and
+# the .deb (packaging/).
+add_subdirectory(packaging)
+
+if(GAITSYM_BUILD_TESTS)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
     find_package(Python3 COMPONENTS Interpreter)
     add_subdirectory(tests)

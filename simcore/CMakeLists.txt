@@ -57,6 +57,7 @@ add_library(simcore STATIC
     model/straps/Strap.cpp
     model/straps/TwoCylinderWrapStrap.cpp
     io/DumpFile.cpp
+    io/InstallLayout.cpp
     io/OutputPaths.cpp
     io/RuntimeModule.cpp
     io/ModelStateAttributes.cpp
@@ -72,6 +73,8 @@ target_include_directories(simcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(simcore PUBLIC Qt6::Core Eigen3::Eigen PkgConfig::ODE ${CMAKE_DL_LIBS})
 set_source_files_properties(io/RuntimeModule.cpp PROPERTIES
     COMPILE_DEFINITIONS "GAITSYM_MODULE_DIR=\"${GAITSYM_MODULE_DIR}\"")
+set_source_files_properties(io/InstallLayout.cpp PROPERTIES
+    COMPILE_DEFINITIONS "GAITSYM_DATA_DIR=\"${GAITSYM_DATA_DIR}\"")
 
 # simcore_batch: genome templates (GaitSym 2014's smart substitution), genome and population
 # files, and batch evaluation over worker processes or MPI ranks. It builds on simcore, and

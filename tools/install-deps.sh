@@ -9,6 +9,7 @@ PACKAGES=(
     qt6-base-dev libqt6opengl6-dev qt6-charts-dev libgl-dev libosmesa6-dev xvfb xauth
     libode-dev libeigen3-dev libassimp-dev zlib1g-dev libopenmpi-dev openmpi-bin
     clang libclang-rt-14-dev llvm-14 python3
+    help2man desktop-file-utils appstream dpkg-dev file libxml2-utils shared-mime-info
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

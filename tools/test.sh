@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite: installs dependencies, builds the normal (GCC) tree and the clang
-# AddressSanitizer/UndefinedBehaviorSanitizer tree, and runs CTest in both. Prints how long each
-# phase took. Exits non-zero if anything fails.
+# AddressSanitizer/UndefinedBehaviorSanitizer tree, and runs CTest in both; builds and checks the
+# .deb from the normal tree. Prints how long each phase took. Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=$(nproc)
@@ -21,6 +21,10 @@ phase "build (gcc)"
 
 ctest --test-dir build --output-on-failure -j "$JOBS"
 phase "tests (gcc)"
+
+# The .deb from build/, unpacked into a temporary root and run from there (tools/check-package.sh).
+./tools/check-package.sh build
+phase "package (deb from build/)"
 
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DGAITSYM_SANITIZE=ON > /dev/null

@@ -11,8 +11,7 @@ target_link_libraries(gaitsym PRIVATE gaitsym_cli_options simcore_batch simcore)
 target_include_directories(gaitsym PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
 target_compile_definitions(gaitsym PRIVATE
     GAITSYM_VERSION="${PROJECT_VERSION}"
-    GAITSYM_ODE_VERSION="${ODE_VERSION}"
-    GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+    GAITSYM_ODE_VERSION="${ODE_VERSION}")
 install(TARGETS gaitsym RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_library(gaitsym-render MODULE RenderModule.cpp)

@@ -7,6 +7,7 @@
 #include "batch/GenomeTemplate.h"
 #include "config/ModelDescription.h"
 #include "config/StringGrammar.h"
+#include "io/InstallLayout.h"
 #include "io/KinematicsFile.h"
 #include "sim/Simulation.h"
 
@@ -39,9 +40,6 @@
 #ifndef GAITSYM_ODE_VERSION
 #define GAITSYM_ODE_VERSION "unknown"
 #endif
-#ifndef GAITSYM_RESOURCE_DIR
-#define GAITSYM_RESOURCE_DIR "resources"
-#endif
 
 using namespace gaitsym;
 
@@ -56,12 +54,9 @@ extern "C" void onInterrupt(int signal)
 
 std::string bundledExample()
 {
-    // Next to the build (resources/ of the source tree) or installed beside the binary.
-    for (const char *candidate : {GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml",
-                                  "../share/gaitsym/examples/walker/hopper.xml"})
-        if (QFileInfo::exists(candidate))
-            return candidate;
-    return GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
+    // In the data folder beside the executable: installed, or the build tree's link to the
+    // source's examples.
+    return dataFilePath("examples/walker/hopper.xml");
 }
 
 bool writeScore(const std::string &path, double score, std::string &message)

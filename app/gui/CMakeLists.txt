@@ -31,5 +31,8 @@ add_executable(gaitsym-gui main.cpp)
 target_link_libraries(gaitsym-gui PRIVATE gaitsym_gui_lib simcore_meshes)
 target_compile_definitions(gaitsym-gui PRIVATE
     GAITSYM_VERSION="${PROJECT_VERSION}"
-    GAITSYM_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
-install(TARGETS gaitsym-gui RUNTIME DESTINATION bin)
+    GAITSYM_DESKTOP_ID="${GAITSYM_DESKTOP_ID}")
+# The window's icon, from packaging/icons (the same pictures the desktop's menu shows).
+qt_add_resources(gaitsym-gui gaitsym_icons PREFIX /icons BASE ${PROJECT_SOURCE_DIR}/packaging/icons
+    FILES ${GAITSYM_WINDOW_ICON_FILES})
+install(TARGETS gaitsym-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,9 +3,13 @@
 // the steps) and --quit.
 #include "MainWindow.h"
 
+#include "io/InstallLayout.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDirIterator>
+#include <QIcon>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -35,6 +39,17 @@ void nameTheApplication()
     QCoreApplication::setApplicationVersion(GAITSYM_VERSION);
 }
 
+// The application's icon at every size compiled in (packaging/icons), for the window and the
+// task bar; the desktop's own menu finds the installed icons by GAITSYM_DESKTOP_ID.
+QIcon applicationIcon()
+{
+    QIcon icon;
+    QDirIterator it(":/icons", {"*.png"}, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext())
+        icon.addFile(it.next());
+    return icon;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -59,6 +74,8 @@ int main(int argc, char **argv)
 
     QApplication app(argc, argv);
     nameTheApplication();
+    QGuiApplication::setDesktopFileName(GAITSYM_DESKTOP_ID);
+    QApplication::setWindowIcon(applicationIcon());
     gaitsym::gui::registerMetaTypes();
 
     QCommandLineParser parser;
@@ -70,7 +87,7 @@ int main(int argc, char **argv)
 
     QString file = parser.positionalArguments().value(0);
     if (file.isEmpty())
-        file = GAITSYM_RESOURCE_DIR "/examples/walker/hopper.xml";
+        file = QString::fromStdString(gaitsym::dataFilePath("examples/walker/hopper.xml"));
     const long long steps = parser.value(runSteps).toLongLong();
     const QString shot = parser.value(screenshot);
     const bool quitAfter = parser.isSet(quit);

@@ -1,6 +1,8 @@
 // RuntimeModule: dlopen of the run-time modules, relative to the executable.
 #include "RuntimeModule.h"
 
+#include "InstallLayout.h"
+
 #include <dlfcn.h>
 
 #include <filesystem>
@@ -15,10 +17,7 @@ namespace gaitsym {
 
 std::string runtimeModulePath(const std::string &fileName)
 {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
-    const fs::path folder = ec ? fs::current_path(ec) : executable.parent_path();
+    const std::filesystem::path folder = executableFolder();
     return (folder / GAITSYM_MODULE_DIR / fileName).lexically_normal().string();
 }
 
