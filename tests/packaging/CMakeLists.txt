@@ -10,7 +10,7 @@ if(GAITSYM_MAN_PAGES)
                     -DMAN=${man_dir}/${page}.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckManPage.cmake)
         # --help of the desktop application needs no display.
         set_tests_properties(manPageListsEveryOptionOfHelp.${page} PROPERTIES
-            ENVIRONMENT "QT_QPA_PLATFORM=;DISPLAY=")
+            LABELS packaging ENVIRONMENT "QT_QPA_PLATFORM=;DISPLAY=")
     endfunction()
     gaitsym_man_page_test(gaitsym gaitsym)
     foreach(sub IN LISTS GAITSYM_CLI_SUBCOMMANDS)
