@@ -59,8 +59,11 @@ for size in 16 22 24 32 48 64 128 256 512; do
     [ -e "$root/usr/share/icons/hicolor/${size}x${size}/apps/org.gaitsym.GaitSym.png" ] ||
         fail "the package has no ${size}x${size} icon"
 done
-if find "$root" -path '*/shared/*' -o -name '*chimpanzee*' | grep -q .; then
-    fail "the shared chimpanzee model is not the project's and is not packaged"
+# The project's own examples only (the shared chimpanzee model is not the project's).
+[ "$(ls "$root/usr/share/gaitsym/examples" | tr '\n' ' ')" = "biped walker " ] ||
+    fail "the examples are not exactly biped/ and walker/"
+if find "$root" \( -name '*.xml' -o -name '*.obj' \) -path '*chimpanzee*' | grep -q .; then
+    fail "the shared chimpanzee model is packaged"
 fi
 step "control file and contents"
 
@@ -114,6 +117,7 @@ fi
 run gui xvfb-run -a -s "-screen 0 1280x1024x24" "$bin/gaitsym-gui" --run-steps 100 \
     --screenshot gui.png --quit
 file gui.png | grep -q "PNG image data" || fail "gaitsym-gui wrote no screenshot"
+if [ -n "${GAITSYM_KEEP_SCREENSHOT:-}" ]; then cp gui.png snapshot.png "$GAITSYM_KEEP_SCREENSHOT"/; fi
 env -u LD_LIBRARY_PATH -u DISPLAY -u WAYLAND_DISPLAY "$bin/gaitsym-gui" --help > gui-help.out ||
     fail "gaitsym-gui --help without a display"
 cd "$src"
@@ -124,7 +128,7 @@ desktop-file-validate "$root/usr/share/applications/org.gaitsym.GaitSym.desktop"
     fail "desktop-file-validate"
 echo "desktop-file-validate: no errors"
 metainfo=$root/usr/share/metainfo/org.gaitsym.GaitSym.metainfo.xml
-if ! appstreamcli validate --no-net --explain "$metainfo" > "$tmp/appstream.log" 2>&1; then
+if ! appstreamcli validate --no-net --pedantic "$metainfo" > "$tmp/appstream.log" 2>&1; then
     cat "$tmp/appstream.log"; fail "appstreamcli validate"
 fi
 echo "appstreamcli validate --no-net: $(tail -1 "$tmp/appstream.log")"
@@ -133,7 +137,8 @@ mime=$root/usr/share/mime/packages/gaitsym.xml
 xmllint --noout "$mime" || fail "xmllint $mime"
 mkdir -p "$tmp/mime/packages"
 cp "$mime" /usr/share/mime/packages/freedesktop.org.xml "$tmp/mime/packages/"
-update-mime-database "$tmp/mime" || fail "update-mime-database"
+# (It notes that the temporary folder is not in XDG_DATA_DIRS: that is the point.)
+update-mime-database "$tmp/mime" > "$tmp/mime.log" 2>&1 || { cat "$tmp/mime.log"; fail "update-mime-database"; }
 grep -q "application/x-gaitsym+xml" "$tmp/mime/types" || fail "the MIME type was not registered"
 grep -q "GAITSYMODE application/x-gaitsym+xml" "$tmp/mime/XMLnamespaces" ||
     fail "the root-XML rule was not registered"
