@@ -34,7 +34,7 @@ install(FILES icons/hicolor/scalable/apps/${GAITSYM_DESKTOP_ID}.svg
 # Man pages, from --help at build time: gaitsym(1), one page per subcommand (gaitsym-batch(1),
 # ...: a subcommand is one more word in GAITSYM_CLI_SUBCOMMANDS, and `gaitsym WORD --help` its
 # text) and gaitsym-gui(1). packaging/man/PAGE.h2m adds a page's NAME and other sections.
-set(GAITSYM_CLI_SUBCOMMANDS batch CACHE STRING "gaitsym's subcommands that get a man page")
+set(GAITSYM_CLI_SUBCOMMANDS batch)
 find_program(HELP2MAN help2man)
 if(HELP2MAN AND NOT GAITSYM_SANITIZE)
     set(man_dir ${CMAKE_CURRENT_BINARY_DIR}/man)

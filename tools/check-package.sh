@@ -111,8 +111,8 @@ run batch "$bin/gaitsym" batch -c template.xml --population population.tsv --out
 if grep -v '^#' results.tsv | tail -n +2 | cut -f1 | grep -q nan; then
     cat results.tsv; fail "a batch row failed"
 fi
-# --- gaitsym optimise for one generation: added here when the optimiser (libgaitsym-optimise.so)
-# --- joins this branch.
+# --- TO ADD when the optimiser joins: `gaitsym optimise` for one generation here, and
+# --- libgaitsym-optimise.so and usr/share/man/man1/gaitsym-optimise.1 in the contents above.
 # The desktop application under Xvfb.
 run gui xvfb-run -a -s "-screen 0 1280x1024x24" "$bin/gaitsym-gui" --run-steps 100 \
     --screenshot gui.png --quit
