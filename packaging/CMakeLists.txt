@@ -105,12 +105,16 @@ set(CPACK_PACKAGE_VENDOR "The GaitSym project")
 set(CPACK_PACKAGE_CONTACT "The GaitSym project <gaitsym@invalid>" CACHE STRING
     "The .deb's Maintainer field")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulate animal and human locomotion with muscles")
-set(CPACK_PACKAGE_DESCRIPTION "GaitSym simulates animal and human gait with multibody dynamics \
-(the ODE physics engine): rigid bodies joined by joints, moved by muscles that follow drivers, \
-touching the ground through contact shapes, all described in one XML model file (the GaitSym \
-2014 format). It contains the command line program gaitsym, which runs models, genome \
-templates and batches of them (on a cluster through OpenMPI) and draws pictures and movies \
-without a display, and the desktop application gaitsym-gui, which builds, runs and shows models.")
+# The long description, in lines short enough for apt's display (CPack indents each line).
+set(CPACK_PACKAGE_DESCRIPTION [=[
+GaitSym simulates animal and human gait with multibody dynamics (the ODE
+physics engine): rigid bodies joined by joints, moved by muscles that follow
+drivers, touching the ground through contact shapes, all described in one XML
+model file (the GaitSym 2014 format).
+
+The command line program gaitsym runs models, genome templates and batches of
+them (on a cluster through OpenMPI), and draws pictures and movies without a
+display. The desktop application gaitsym-gui builds, runs and shows models.]=])
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
