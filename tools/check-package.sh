@@ -60,7 +60,8 @@ for size in 16 22 24 32 48 64 128 256 512; do
         fail "the package has no ${size}x${size} icon"
 done
 # The project's own examples only (the shared chimpanzee model is not the project's).
-[ "$(ls "$root/usr/share/gaitsym/examples" | tr '\n' ' ')" = "biped walker " ] ||
+[ "$(find "$root/usr/share/gaitsym/examples" -mindepth 1 -maxdepth 1 -printf '%f\n' | sort |
+      tr '\n' ' ')" = "biped walker " ] ||
     fail "the examples are not exactly biped/ and walker/"
 if find "$root" \( -name '*.xml' -o -name '*.obj' \) -path '*chimpanzee*' | grep -q .; then
     fail "the shared chimpanzee model is packaged"
