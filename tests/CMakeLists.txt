@@ -10,6 +10,7 @@ add_subdirectory(gui)
 add_subdirectory(bench)
 add_subdirectory(fuzz)
 add_subdirectory(soak)
+add_subdirectory(packaging)
 
 # Every source file names its licence (GPL-3.0-or-later) in an SPDX line.
 if(Python3_Interpreter_FOUND)
