@@ -615,11 +615,11 @@ int OptimiseRun::generations()
     }
     char summary[600];
     std::snprintf(summary, sizeof summary,
-                  "gaitsym optimise: %d generations, %lld evaluations (%lld now, in %s); best "
+                  "gaitsym optimise: %d generation%s, %lld evaluations (%lld now, in %s); best "
                   "%.17g in %s; %lld failed, %lld scored in-process (not predicted by the "
                   "recording pass); the optimiser's own work %.3g ms a generation, %.3g%% of "
                   "the time\n",
-                  m_state.generation, m_state.evaluations,
+                  m_state.generation, m_state.generation == 1 ? "" : "s", m_state.evaluations,
                   m_state.evaluations - progress.evaluationsAtStart, secondsText(seconds).c_str(),
                   m_state.bestScore, inDir(m_dir, "best.txt").c_str(), m_state.failed,
                   m_state.misses, generationsDone > 0 ? 1000 * overhead / generationsDone : 0.0,
