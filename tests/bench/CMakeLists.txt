@@ -24,3 +24,4 @@ target_link_libraries(bench_batch PRIVATE simcore_batch simcore_meshes)
 # (tools/bench-optimise.sh runs it).
 add_executable(bench_optimise bench_optimise.cpp)
 target_link_libraries(bench_optimise PRIVATE Qt6::Core)
+target_include_directories(bench_optimise PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

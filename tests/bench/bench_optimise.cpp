@@ -7,6 +7,8 @@
 // the optimiser's work at its largest share). Alternating rounds, medians. Never fails on speed.
 // Usage: bench_optimise --gaitsym BIN --example hopper.xml [--rounds N] [--csv FILE]
 //                       [--label TEXT]
+#include "BallModel.h"
+
 #include <QByteArray>
 #include <QDir>
 #include <QFile>
@@ -40,23 +42,6 @@ QByteArray hopperTemplate(const std::string &examplePath)
     text.replace(at, pairs.size(),
                  "DurationValuePairs=\"[[g(0)]] 0.000 0.1968 [[g(1)]] 0.3770 0.458\"");
     return text;
-}
-
-QByteArray ballTemplate()
-{
-    return R"(<?xml version="1.0"?>
-<GAITSYMODE>
-<IOCONTROL OldStyleInputs="false"/>
-<GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-3" ERP="0.2" CFM="1e-10"
- ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false" BMR="0"
- TimeLimit="0.5005" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
- DistanceTravelledBodyID="Ball" FitnessType="KinematicMatch"/>
-<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
- LinearVelocity="[[g(0)]] 0 [[g(1)]]" AngularVelocity="0 0 0"/>
-<DATATARGET ID="Where" Type="Vector" TargetID="Ball" Intercept="0" Slope="1" TargetTimes="0.5"
- TargetValues="1 0 1.2712975"/>
-</GAITSYMODE>
-)";
 }
 
 // Runs a command in a folder with stdout discarded and stderr captured; true on exit status 0.
@@ -126,9 +111,9 @@ int main(int argc, char **argv)
         QFile f(dir.filePath(name));
         return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
     };
-    if (!write("hopper.xml", hopper) || !write("ball.xml", ballTemplate()) ||
+    if (!write("hopper.xml", hopper) || !write("ball.xml", gaitsym::test::ballTemplate()) ||
         !write("hopper.txt", "-1\n2\n0.1719 0.1 0.25 0.02\n0.703 0.3 1 0.05\n") ||
-        !write("ball.txt", "-1\n2\n1 0 5 0.5\n1 0 5 0.5\n")) {
+        !write("ball.txt", gaitsym::test::kBallStartGenome)) {
         std::fprintf(stderr, "bench_optimise: cannot write in %s\n", folder.c_str());
         return 1;
     }

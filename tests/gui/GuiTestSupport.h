@@ -6,6 +6,9 @@
 
 #include "MainWindow.h"
 
+#include "config/ModelReferences.h"
+#include "config/XmlReader.h"
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDialog>
@@ -129,6 +132,23 @@ inline std::shared_ptr<bool> answerMeshImport(double density = 0, const QString 
     });
 }
 
+// An attribute of the element of that kind and ID (empty: the first of that kind) in the
+// editor's text, as written; empty when there is none.
+inline QString attributeOf(MainWindow &w, const QString &kind, const QString &id,
+                           const QString &attribute)
+{
+    DiagnosticList ignored;
+    const XmlDocument document =
+        readXmlText(w.editor()->toPlainText().toStdString(), "", ParseLimits(), ignored);
+    for (const XmlElement &e : document.elements)
+        if (QString::fromStdString(e.name) == kind &&
+            (id.isEmpty() || QString::fromStdString(elementIdOf(e)) == id))
+            for (const XmlAttribute &a : e.attributes)
+                if (QString::fromStdString(a.name) == attribute)
+                    return QString::fromStdString(a.value);
+    return {};
+}
+
 // The window's loads (opens, reloads, applies, restarts) that ended, either way.
 inline int loadsEnded(const MainWindow &w)
 {
@@ -197,8 +217,7 @@ inline bool openThroughMenu(MainWindow &w, const QString &path)
 // Starts a load (open, reload, apply, restart) and waits for its answer: true when it loaded, or
 // failed when a failure is expected. Earlier loads are answered first, so that their answers
 // are not taken for this one's.
-template <typename Start>
-bool waitForLoad(MainWindow &w, Start start, bool expectSuccess)
+template <typename Start> bool waitForLoad(MainWindow &w, Start start, bool expectSuccess)
 {
     if (!QTest::qWaitFor([&] { return w.loadsPending() == 0; }, 30000))
         return false;
@@ -207,8 +226,7 @@ bool waitForLoad(MainWindow &w, Start start, bool expectSuccess)
         return false;
     const bool done = QTest::qWaitFor(
         [&] {
-            return w.loadsPending() == 0 &&
-                   (w.loadsCompleted() > loads || w.loadsFailed() > fails);
+            return w.loadsPending() == 0 && (w.loadsCompleted() > loads || w.loadsFailed() > fails);
         },
         30000);
     return done && (w.loadsCompleted() > loads) == expectSuccess;
@@ -216,12 +234,14 @@ bool waitForLoad(MainWindow &w, Start start, bool expectSuccess)
 
 inline bool openAndWait(MainWindow &w, const QString &path, bool expectSuccess = true)
 {
-    return waitForLoad(w, [&] { return openThroughMenu(w, path); }, expectSuccess);
+    return waitForLoad(
+        w, [&] { return openThroughMenu(w, path); }, expectSuccess);
 }
 
 inline bool triggerAndWaitForLoad(MainWindow &w, const QString &action, bool expectSuccess = true)
 {
-    return waitForLoad(w, [&] { return trigger(w, action); }, expectSuccess);
+    return waitForLoad(
+        w, [&] { return trigger(w, action); }, expectSuccess);
 }
 
 // Simulation ▸ Time Limit… answered with this many seconds (0: the model's own).

@@ -174,22 +174,6 @@ const BodyDescription *bodyOf(const ModelDescription &model, const QString &id)
     return nullptr;
 }
 
-// An attribute of the element of that kind and ID in the editor's text (ID empty: the first of
-// that kind), as written.
-QString attributeOf(MainWindow &w, const QString &kind, const QString &id, const QString &attribute)
-{
-    DiagnosticList ignored;
-    const XmlDocument document =
-        readXmlText(w.editor()->toPlainText().toStdString(), "", ParseLimits(), ignored);
-    for (const XmlElement &e : document.elements)
-        if (QString::fromStdString(e.name) == kind &&
-            (id.isEmpty() || QString::fromStdString(elementIdOf(e)) == id))
-            for (const XmlAttribute &a : e.attributes)
-                if (QString::fromStdString(a.name) == attribute)
-                    return QString::fromStdString(a.value);
-    return {};
-}
-
 std::vector<double> numbersOf(const QString &text)
 {
     std::vector<double> out;

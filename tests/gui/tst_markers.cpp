@@ -116,20 +116,6 @@ QString errorsOf(const ModelDescription &model)
     return errors.join("; ");
 }
 
-// An attribute of the element of that kind and ID in the editor's text, as written.
-QString attributeOf(MainWindow &w, const QString &kind, const QString &id, const QString &attribute)
-{
-    DiagnosticList ignored;
-    const XmlDocument document =
-        readXmlText(w.editor()->toPlainText().toStdString(), "", ParseLimits(), ignored);
-    for (const XmlElement &e : document.elements)
-        if (QString::fromStdString(e.name) == kind && QString::fromStdString(elementIdOf(e)) == id)
-            for (const XmlAttribute &a : e.attributes)
-                if (QString::fromStdString(a.name) == attribute)
-                    return QString::fromStdString(a.value);
-    return {};
-}
-
 // "Thigh 0.1 0 0.2": the body ("" for plain numbers) and the three numbers; false unless it is
 // of that form.
 bool splitPoint(const QString &text, QString &body, Eigen::Vector3d &v)

@@ -108,21 +108,6 @@ bool clickInTree(MainWindow &w, const QString &kind, const QString &id)
     return false;
 }
 
-// An attribute of the element of that kind and ID in the editor's text, as written.
-QString attributeOf(MainWindow &w, const QString &kind, const QString &id, const QString &attribute)
-{
-    DiagnosticList ignored;
-    const XmlDocument document =
-        readXmlText(w.editor()->toPlainText().toStdString(), "", ParseLimits(), ignored);
-    for (const XmlElement &e : document.elements)
-        if (QString::fromStdString(e.name) == kind &&
-            (id.isEmpty() || QString::fromStdString(elementIdOf(e)) == id))
-            for (const XmlAttribute &a : e.attributes)
-                if (QString::fromStdString(a.name) == attribute)
-                    return QString::fromStdString(a.value);
-    return {};
-}
-
 // Triggers a Mirror action and waits for the Apply that follows an edit (none when `edits` is
 // false: cancelled or refused).
 bool mirrorThrough(MainWindow &w, const QString &action, bool edits = true)

@@ -3,6 +3,7 @@
 // output folder of `gaitsym optimise` opened through the menu, its convergence plotted, the plot
 // following the log as the run appends to it, and a generation's best model loaded and run
 // through the window's actions.
+#include "BallModel.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "ModelDocument.h"
@@ -73,24 +74,6 @@ QList<double> ys(const QLineSeries *series)
         values.append(p.y());
     return values;
 }
-
-// A ball launched with the velocity (g(0), 0, g(1)) and a target where (2, 0, 3) m/s puts it at
-// t = 0.5 s (KinematicMatch: minus the distance), 501 steps an evaluation.
-const char *kBallTemplate = R"(<?xml version="1.0"?>
-<GAITSYMODE>
-<IOCONTROL OldStyleInputs="false"/>
-<GLOBAL GravityVector="0 0 -9.81" IntegrationStepSize="1e-3" ERP="0.2" CFM="1e-10"
- ContactMaxCorrectingVel="100" ContactSurfaceLayer="0.001" AllowInternalCollisions="false" BMR="0"
- TimeLimit="0.5005" MechanicalEnergyLimit="0" MetabolicEnergyLimit="0"
- DistanceTravelledBodyID="Ball" FitnessType="KinematicMatch"/>
-<BODY ID="Ball" Mass="1" MOI="0.1 0.1 0.1 0 0 0" Position="0 0 1" Quaternion="1 0 0 0"
- LinearVelocity="[[g(0)]] 0 [[g(1)]]" AngularVelocity="0 0 0"/>
-<GEOM ID="BallShape" Type="Sphere" BodyID="Ball" Position="Ball 0 0 0" Quaternion="Ball 1 0 0 0"
- Radius="0.1"/>
-<DATATARGET ID="Where" Type="Vector" TargetID="Ball" Intercept="0" Slope="1" TargetTimes="0.5"
- TargetValues="1 0 1.2712975"/>
-</GAITSYMODE>
-)";
 
 } // namespace
 
@@ -277,8 +260,8 @@ private slots:
         if (w.document()->isModified())
             answerQuestion(QMessageBox::Discard);
         QTemporaryDir dir;
-        QVERIFY(writeFile(dir.filePath("ball.xml"), kBallTemplate));
-        QVERIFY(writeFile(dir.filePath("start.txt"), "-1\n2\n1 0 5 0.5\n1 0 5 0.5\n"));
+        QVERIFY(writeFile(dir.filePath("ball.xml"), gaitsym::test::ballTemplate()));
+        QVERIFY(writeFile(dir.filePath("start.txt"), gaitsym::test::kBallStartGenome));
         QProcess p;
         p.setWorkingDirectory(dir.path());
         p.start(GAITSYM_BINARY, {"optimise", "-c", "ball.xml", "--genome", "start.txt",

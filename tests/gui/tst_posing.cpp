@@ -35,19 +35,6 @@ void discardUnsaved(MainWindow &w)
         answerQuestion(QMessageBox::Discard);
 }
 
-QString attributeOf(MainWindow &w, const QString &kind, const QString &id, const QString &attribute)
-{
-    DiagnosticList ignored;
-    const XmlDocument document =
-        readXmlText(w.editor()->toPlainText().toStdString(), "", ParseLimits(), ignored);
-    for (const XmlElement &e : document.elements)
-        if (QString::fromStdString(e.name) == kind && QString::fromStdString(elementIdOf(e)) == id)
-            for (const XmlAttribute &a : e.attributes)
-                if (QString::fromStdString(a.name) == attribute)
-                    return QString::fromStdString(a.value);
-    return {};
-}
-
 // The drawn body's centre, once a frame has come.
 std::optional<Eigen::Vector3d> drawnBody(MainWindow &w, const std::string &id)
 {

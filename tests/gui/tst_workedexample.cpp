@@ -134,20 +134,6 @@ template <typename T> const T *byId(const std::vector<T> &elements, const QStrin
     return nullptr;
 }
 
-// An attribute of the element of that kind and ID in the editor's text, as written.
-QString attributeOf(MainWindow &w, const QString &kind, const QString &id, const QString &attribute)
-{
-    DiagnosticList ignored;
-    const XmlDocument document =
-        readXmlText(w.editor()->toPlainText().toStdString(), "", ParseLimits(), ignored);
-    for (const XmlElement &e : document.elements)
-        if (QString::fromStdString(e.name) == kind && QString::fromStdString(elementIdOf(e)) == id)
-            for (const XmlAttribute &a : e.attributes)
-                if (QString::fromStdString(a.name) == attribute)
-                    return QString::fromStdString(a.value);
-    return {};
-}
-
 // Waits for the window's loads, then for one more to end after `start`.
 bool appliedAfter(MainWindow &w, const std::function<bool()> &start)
 {
