@@ -13,7 +13,9 @@
 #include <QProcessEnvironment>
 #include <QRegularExpression>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
@@ -76,8 +78,11 @@ TerminalRun runOnTerminal(const QStringList &arguments, const QString &workingDi
     const std::string folder = workingDirectory.toStdString();
     int master = -1;
     const pid_t pid = forkpty(&master, nullptr, nullptr, nullptr);
-    if (pid < 0)
+    if (pid < 0) {
+        run.output = QByteArray("no pseudo-terminal: forkpty failed (") + std::strerror(errno) +
+                     "); these tests need /dev/pts mounted";
         return run;
+    }
     if (pid == 0) {
         if (chdir(folder.c_str()) != 0)
             _exit(127);
@@ -261,7 +266,7 @@ private slots:
         f.close();
         const QStringList arguments = {model, "-r", "1.6"};
         const TerminalRun terminal = runOnTerminal(arguments, dir.path());
-        QCOMPARE(terminal.exitCode, 0);
+        QVERIFY2(terminal.exitCode == 0, terminal.output.right(400).constData());
         const QByteArray progress = "\r\033[Kgaitsym: t = ";
         QVERIFY2(terminal.output.contains(progress), terminal.output.right(400).constData());
         QVERIFY(terminal.output.contains(" of 1000000.000 s, "));
@@ -301,7 +306,7 @@ private slots:
         const TerminalRun terminal = runOnTerminal(
             {"batch", "-c", "t.xml", "--population", "p.tsv", "--out", "r.tsv", "--jobs", "2"},
             dir.path());
-        QCOMPARE(terminal.exitCode, 0);
+        QVERIFY2(terminal.exitCode == 0, terminal.output.right(400).constData());
         QVERIFY2(terminal.output.contains("\r\033[Kgaitsym batch: "),
                  terminal.output.right(400).constData());
         QVERIFY(terminal.output.contains(" of 24 rows, "));
