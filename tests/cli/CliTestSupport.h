@@ -8,6 +8,7 @@
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QRegularExpression>
+#include <QStandardPaths>
 #include <QString>
 #include <QStringList>
 #include <QTemporaryDir>
@@ -16,7 +17,6 @@
 
 namespace clitest {
 
-
 struct Run {
     int exitCode = -1;
     bool crashed = false;
@@ -24,7 +24,7 @@ struct Run {
 };
 
 inline Run runGaitsym(const QStringList &arguments, const QString &workingDirectory = QString(),
-            int timeoutMs = 120000)
+                      int timeoutMs = 120000)
 {
     QProcess p;
     if (!workingDirectory.isEmpty())
@@ -111,7 +111,7 @@ inline const char *kModel = R"(<?xml version="1.0"?>
 )";
 
 inline QString writeModel(const QTemporaryDir &dir, const QString &global = QString(),
-                   const QString &extra = QString(), const QString &name = "model.xml")
+                          const QString &extra = QString(), const QString &name = "model.xml")
 {
     QString text = QString::fromUtf8(kModel);
     text.replace("%GLOBAL%", global).replace("%EXTRA%", extra);
@@ -122,10 +122,9 @@ inline QString writeModel(const QTemporaryDir &dir, const QString &global = QStr
     return f.fileName();
 }
 
-
 // The shared objects a run maps, from the dynamic loader's own trace (LD_DEBUG=files).
 inline QStringList loadedObjects(const QString &binary, const QStringList &arguments,
-                          const QString &workingDirectory)
+                                 const QString &workingDirectory)
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -144,7 +143,8 @@ inline QStringList loadedObjects(const QString &binary, const QStringList &argum
     return objects;
 }
 
-inline bool mapsAny(const QStringList &objects, const QStringList &prefixes, QString *which = nullptr)
+inline bool mapsAny(const QStringList &objects, const QStringList &prefixes,
+                    QString *which = nullptr)
 {
     for (const QString &o : objects)
         for (const QString &p : prefixes)
@@ -154,6 +154,41 @@ inline bool mapsAny(const QStringList &objects, const QStringList &prefixes, QSt
                 return true;
             }
     return false;
+}
+
+// mpirun (empty when OpenMPI's openmpi-bin is not installed), and gaitsym started by it with
+// `ranks` ranks (as root, and with more ranks than cores).
+inline QString mpirun()
+{
+    return QStandardPaths::findExecutable("mpirun");
+}
+
+inline Run runMpi(int ranks, const QStringList &arguments, const QString &dir)
+{
+    QProcess p;
+    p.setWorkingDirectory(dir);
+    // In the sanitizer build the ranks are checked by AddressSanitizer and UBSan but not for
+    // leaks: OpenMPI leaves its own allocations at MPI_Finalize, from plugins it has already
+    // unloaded when LeakSanitizer reports, so they cannot be told apart by library. The same
+    // evaluation code is leak-checked in the worker-process runs.
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    if (environment.contains("ASAN_OPTIONS"))
+        environment.insert("ASAN_OPTIONS", environment.value("ASAN_OPTIONS") + ":detect_leaks=0");
+    p.setProcessEnvironment(environment);
+    p.start(mpirun(), QStringList{"--allow-run-as-root", "--oversubscribe", "-np",
+                                  QString::number(ranks), GAITSYM_BINARY} +
+                          arguments);
+    Run r;
+    if (!p.waitForFinished(300000)) {
+        p.kill();
+        p.waitForFinished();
+        r.crashed = true;
+        return r;
+    }
+    r.exitCode = p.exitCode();
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
 }
 
 } // namespace clitest

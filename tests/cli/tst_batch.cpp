@@ -107,40 +107,6 @@ QString genomeFile(const QList<double> &genes)
     return text;
 }
 
-// mpirun as CI runs it (as root: --allow-run-as-root; more ranks than cores: --oversubscribe).
-QString mpirun()
-{
-    return QStandardPaths::findExecutable("mpirun");
-}
-
-Run runMpi(int ranks, const QStringList &arguments, const QString &dir)
-{
-    QProcess p;
-    p.setWorkingDirectory(dir);
-    // In the sanitizer build the ranks are checked by AddressSanitizer and UBSan but not for
-    // leaks: OpenMPI leaves its own allocations at MPI_Finalize, from plugins it has already
-    // unloaded when LeakSanitizer reports, so they cannot be told apart by library. The same
-    // evaluation code is leak-checked in the worker-process runs.
-    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-    if (environment.contains("ASAN_OPTIONS"))
-        environment.insert("ASAN_OPTIONS", environment.value("ASAN_OPTIONS") + ":detect_leaks=0");
-    p.setProcessEnvironment(environment);
-    p.start(mpirun(), QStringList{"--allow-run-as-root", "--oversubscribe", "-np",
-                                  QString::number(ranks), GAITSYM_BINARY} +
-                          arguments);
-    Run r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        r.crashed = true;
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
 } // namespace
 
 class TestBatch : public QObject {
@@ -187,10 +153,9 @@ private slots:
                                       "openmpi-bin)");
         for (int ranks : sanitized ? std::vector<int>{2} : std::vector<int>{1, 2, 3}) {
             const QString name = QString("ranks%1").arg(ranks);
-            const Run r = runMpi(ranks,
-                                 {"batch", "-c", "t.xml", "--population", "p.tsv", "--out",
-                                  name + ".tsv"},
-                                 dir.path());
+            const Run r = runMpi(
+                ranks, {"batch", "-c", "t.xml", "--population", "p.tsv", "--out", name + ".tsv"},
+                dir.path());
             QVERIFY2(r.exitCode == 0, qPrintable(r.err));
             runs[name] = readResults(dir.filePath(name + ".tsv"));
         }
@@ -238,11 +203,12 @@ private slots:
             dir.path());
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QList<QByteArray> lines = readFile(dir.filePath("r.tsv")).split('\n');
-        QCOMPARE(lines.value(0), "# gaitsym batch template_sha256=" +
-                                     QCryptographicHash::hash(t, QCryptographicHash::Sha256).toHex() +
-                                     " population_sha256=" +
-                                     QCryptographicHash::hash(p, QCryptographicHash::Sha256).toHex() +
-                                     " corrections=model");
+        QCOMPARE(lines.value(0),
+                 "# gaitsym batch template_sha256=" +
+                     QCryptographicHash::hash(t, QCryptographicHash::Sha256).toHex() +
+                     " population_sha256=" +
+                     QCryptographicHash::hash(p, QCryptographicHash::Sha256).toHex() +
+                     " corrections=model");
         QCOMPARE(lines.value(1), QByteArray("row\tfitness\tend_reason\tsim_time\tsteps\t"
                                             "mechanical_energy\tmetabolic_energy\tmessage"));
         // In row order once finished; 0.05 s of 1e-4 s steps is 501 steps, as a plain run takes.
@@ -280,11 +246,11 @@ private slots:
             population += QByteArray::number(0.15 + 0.002 * i) + " " +
                           QByteArray::number(0.5 + 0.02 * i) + "\n";
         QVERIFY(writeFile(dir.filePath("p.tsv"), population));
-        const QStringList arguments = {"batch", "-c", "t.xml", "--population", "p.tsv",
-                                       "--out", "r.tsv", "--jobs", "2"};
+        const QStringList arguments = {"batch", "-c",     "t.xml", "--population", "p.tsv", "--out",
+                                       "r.tsv", "--jobs", "2"};
         // The whole batch without a stop, for the values.
-        const Run whole = runGaitsym(QStringList(arguments).replaceInStrings("r.tsv", "whole.tsv"),
-                                     dir.path());
+        const Run whole =
+            runGaitsym(QStringList(arguments).replaceInStrings("r.tsv", "whole.tsv"), dir.path());
         QVERIFY2(whole.exitCode == 0, qPrintable(whole.err));
         const Results expected = readResults(dir.filePath("whole.tsv"));
         QCOMPARE(expected.size(), 16);
@@ -318,9 +284,9 @@ private slots:
 
         const Run again = runGaitsym(arguments, dir.path());
         QVERIFY2(again.exitCode == 0, qPrintable(again.err));
-        QVERIFY2(again.err.contains(QString("continuing r.tsv: %1 of 16 rows are done")
-                                        .arg(stoppedAt)),
-                 qPrintable(again.err));
+        QVERIFY2(
+            again.err.contains(QString("continuing r.tsv: %1 of 16 rows are done").arg(stoppedAt)),
+            qPrintable(again.err));
         QVERIFY2(again.err.contains(QString("(%1 evaluated now").arg(16 - stoppedAt)),
                  qPrintable(again.err));
         const Results finished = readResults(dir.filePath("r.tsv"));
@@ -343,8 +309,8 @@ private slots:
         QVERIFY(writeFile(dir.filePath("p.tsv"), population));
         QProcess p;
         p.setWorkingDirectory(dir.path());
-        p.start(GAITSYM_BINARY, {"batch", "-c", "t.xml", "--population", "p.tsv", "--out",
-                                 "r.tsv", "--jobs", "2"});
+        p.start(GAITSYM_BINARY,
+                {"batch", "-c", "t.xml", "--population", "p.tsv", "--out", "r.tsv", "--jobs", "2"});
         QVERIFY(p.waitForStarted());
         QElapsedTimer clock;
         clock.start();
@@ -376,8 +342,8 @@ private slots:
         QTemporaryDir dir;
         QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.02)));
         QVERIFY(writeFile(dir.filePath("p.tsv"), "0.1719 0.703\n0.17 0.6\n"));
-        const QStringList arguments = {"batch", "-c", "t.xml", "--population", "p.tsv", "--out",
-                                       "r.tsv"};
+        const QStringList arguments = {"batch", "-c",    "t.xml", "--population",
+                                       "p.tsv", "--out", "r.tsv"};
         QCOMPARE(runGaitsym(arguments, dir.path()).exitCode, 0);
         const QByteArray results = readFile(dir.filePath("r.tsv"));
         QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.03)));
@@ -404,7 +370,8 @@ private slots:
         QString text = QString::fromUtf8(kModel);
         text.replace("%GLOBAL%", "").replace("%EXTRA%", "");
         text.replace("Mass=\"1\"", "Mass=\"[[g(0)]]\"");
-        text.replace("LinearVelocity=\"1 0 0\"", "LinearVelocity=\"[[if(g(1) > 1, g(5), 1)]] 0 0\"");
+        text.replace("LinearVelocity=\"1 0 0\"",
+                     "LinearVelocity=\"[[if(g(1) > 1, g(5), 1)]] 0 0\"");
         QVERIFY(writeFile(dir.filePath("t.xml"), text.toUtf8()));
         QVERIFY(writeFile(dir.filePath("p.tsv"), "2 0\n-1 0\n2 0 7\n2 3\n"));
         const Run r = runGaitsym(
@@ -420,8 +387,7 @@ private slots:
         for (int row : {2, 3, 4})
             QCOMPARE(results[row].value(0), "nan");
         QVERIFY2(results[2].value(1).endsWith("_error"), qPrintable(results[2].join(' ')));
-        QVERIFY2(results[2].value(6).contains("t.xml:") &&
-                     results[2].value(6).contains("Mass"),
+        QVERIFY2(results[2].value(6).contains("t.xml:") && results[2].value(6).contains("Mass"),
                  qPrintable(results[2].join(' ')));
         QCOMPARE(results[3].value(1), "gene_count");
         QCOMPARE(results[3].value(6), "p.tsv:3: this row has 3 genes where row 1 has 2");
@@ -436,9 +402,9 @@ private slots:
     void theTemplatesOutputsAreNotWritten()
     {
         QTemporaryDir dir;
-        const QString model = writeModel(
-            dir, "OutputModelStateFilename=\"state.xml\" OutputModelStateAtTime=\"0.1\" "
-                 "OutputKinematicsFile=\"kin.txt\"");
+        const QString model =
+            writeModel(dir, "OutputModelStateFilename=\"state.xml\" OutputModelStateAtTime=\"0.1\" "
+                            "OutputKinematicsFile=\"kin.txt\"");
         QFile::rename(model, dir.filePath("t.xml"));
         QVERIFY(writeFile(dir.filePath("p.tsv"), "1\n2\n3\n"));
         const Run r = runGaitsym(
@@ -446,8 +412,7 @@ private slots:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QCOMPARE(r.err.count("a batch writes no model state, kinematics, dump or score files"), 1);
         QVERIFY(r.err.contains("OutputModelStateFilename=\"state.xml\""));
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files),
-                 QStringList({"p.tsv", "r.tsv", "t.xml"}));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList({"p.tsv", "r.tsv", "t.xml"}));
         QCOMPARE(readResults(dir.filePath("r.tsv")).size(), 3);
     }
 
@@ -455,9 +420,9 @@ private slots:
     {
         const Run help = runGaitsym({"batch", "--help"});
         QCOMPARE(help.exitCode, 0);
-        for (const char *option : {"--population FILE", "--out FILE", "-j, --jobs N",
-                                   "--corrections LIST", "--allow-model-paths", "--max-file-size",
-                                   "mpirun -np K gaitsym batch"})
+        for (const char *option :
+             {"--population FILE", "--out FILE", "-j, --jobs N", "--corrections LIST",
+              "--allow-model-paths", "--max-file-size", "mpirun -np K gaitsym batch"})
             QVERIFY2(help.out.contains(option), option);
         QVERIFY(runGaitsym({"--help"}).out.contains("gaitsym batch -c TEMPLATE.xml"));
         const Run unknown = runGaitsym({"batch", "-s", "score.bin"});
@@ -466,10 +431,10 @@ private slots:
         const Run noPopulation = runGaitsym({"batch", "-c", "t.xml", "--out", "r.tsv"});
         QCOMPARE(noPopulation.exitCode, 1);
         QVERIFY(noPopulation.err.contains("--population FILE"));
-        QCOMPARE(runGaitsym({"batch", "-c", "t.xml", "--population", "p", "--out", "r",
-                             "--jobs", "0"})
-                     .exitCode,
-                 1);
+        QCOMPARE(
+            runGaitsym({"batch", "-c", "t.xml", "--population", "p", "--out", "r", "--jobs", "0"})
+                .exitCode,
+            1);
         QTemporaryDir dir;
         QVERIFY(writeFile(dir.filePath("t.xml"), hopperTemplate(0.02)));
         QVERIFY(writeFile(dir.filePath("p.tsv"), "0.17 x\n"));

@@ -82,32 +82,6 @@ QList<double> genomeValues(const QString &path)
     return values;
 }
 
-// gaitsym under mpirun as CI runs it (as root: --allow-run-as-root; more ranks than cores:
-// --oversubscribe; no leak checks of OpenMPI's own allocations, as in tst_batch.cpp).
-Run runMpi(int ranks, const QStringList &arguments, const QString &dir)
-{
-    QProcess p;
-    p.setWorkingDirectory(dir);
-    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-    if (environment.contains("ASAN_OPTIONS"))
-        environment.insert("ASAN_OPTIONS", environment.value("ASAN_OPTIONS") + ":detect_leaks=0");
-    p.setProcessEnvironment(environment);
-    p.start(QStandardPaths::findExecutable("mpirun"),
-            QStringList{"--allow-run-as-root", "--oversubscribe", "-np", QString::number(ranks),
-                        GAITSYM_BINARY} +
-                arguments);
-    Run r;
-    if (!p.waitForFinished(300000)) {
-        p.kill();
-        p.waitForFinished();
-        r.crashed = true;
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
-
 } // namespace
 
 class TestOptimise : public QObject {
